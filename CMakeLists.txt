@@ -1,0 +1,59 @@
+cmake_minimum_required(VERSION 3.16)
+project(bgonav VERSION 0.1.0 LANGUAGES CXX)
+
+# Data flows one way through the modules, and the link graph says so:
+#   world (FCL obstacles, map loaders)  <-  ompl_plugins (planners, OMPL validity on a world)
+#   world                               <-  dwa (local controllers: points + a world, no OMPL)
+#   ompl_plugins + dwa                  <-  harness (simulation, metrics, JSON/SVG, `bgonav` tool)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+
+option(BGONAV_BUILD_TESTS "Build the unit tests" ON)
+option(BGONAV_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+set(BGONAV_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of third-party benchmark maps (Moving AI, OMPL, BARN)")
+
+set(BGONAV_WARNINGS -Wall -Wextra)
+
+include(BgonavDependencies)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+include(BgonavLibrary)
+
+add_subdirectory(world)
+add_subdirectory(ompl_plugins)
+add_subdirectory(dwa)
+add_subdirectory(harness)
+
+if(BGONAV_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(BGONAV_BUILD_BENCHMARKS AND EXISTS "${PROJECT_SOURCE_DIR}/benchmarks/CMakeLists.txt")
+  add_subdirectory(benchmarks)
+endif()
+
+install(EXPORT bgonavTargets NAMESPACE bgonav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bgonav)
+configure_package_config_file(cmake/bgonavConfig.cmake.in
+  "${PROJECT_BINARY_DIR}/bgonavConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bgonav)
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/bgonavConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES
+  "${PROJECT_BINARY_DIR}/bgonavConfig.cmake"
+  "${PROJECT_BINARY_DIR}/bgonavConfigVersion.cmake"
+  cmake/BgonavDependencies.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bgonav)

@@ -1,0 +1,58 @@
+#pragma once
+
+#include <memory>
+
+#include <Eigen/Core>
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateValidityChecker.h>
+
+#include "bgonav/world/World.h"
+
+namespace bgonav
+{
+    /** \brief Position (x, y[, z]) of a state of a RealVectorStateSpace of dimension 2 or 3, or the
+        position part of an SE2StateSpace / SE3StateSpace. z = 0 in 2D. Throws std::invalid_argument
+        for any other space. */
+    Eigen::Vector3d statePosition(const ompl::base::StateSpace &space, const ompl::base::State *state);
+
+    /** \brief OMPL state validity on a bgonav::World: inside the space bounds and a sphere of radius
+        `radius` at the state's position touches no obstacle. clearance() is exact (fcl::distance). */
+    class WorldValidityChecker : public ompl::base::StateValidityChecker
+    {
+    public:
+        WorldValidityChecker(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const World> world,
+                             double radius);
+
+        bool isValid(const ompl::base::State *state) const override;
+        double clearance(const ompl::base::State *state) const override;
+
+        const World &world() const { return *world_; }
+        double radius() const { return radius_; }
+
+    private:
+        std::shared_ptr<const World> world_;
+        double radius_;
+    };
+
+    /** \brief Exact motion validation: the sphere swept along the straight motion (a capsule) touches no
+        obstacle and the end state is valid. Unlike OMPL's DiscreteMotionValidator it cannot cut corners.
+        Rotation in SE2/SE3 is ignored (the body is a sphere). */
+    class WorldMotionValidator : public ompl::base::MotionValidator
+    {
+    public:
+        WorldMotionValidator(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const World> world,
+                             double radius);
+
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const override;
+        bool checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
+                         std::pair<ompl::base::State *, double> &lastValid) const override;
+
+    private:
+        std::shared_ptr<const World> world_;
+        double radius_;
+    };
+
+    /** \brief Installs a WorldValidityChecker and a WorldMotionValidator on si (call before si->setup()). */
+    void useWorld(const ompl::base::SpaceInformationPtr &si, std::shared_ptr<const World> world, double radius);
+}  // namespace bgonav

@@ -1,0 +1,12 @@
+# One gtest executable per folder; each folder tests one module (or the tool) through its public API.
+bgonav_add_test_suite(world LIBS bgonav::world)
+bgonav_add_test_suite(validity LIBS bgonav::ompl_plugins)
+bgonav_add_test_suite(planners LIBS bgonav::ompl_plugins)
+bgonav_add_test_suite(baselines LIBS bgonav::ompl_plugins)
+bgonav_add_test_suite(dwa LIBS bgonav::dwa)
+bgonav_add_test_suite(harness LIBS bgonav::harness yaml-cpp nlohmann_json::nlohmann_json)
+bgonav_add_test_suite(cli LIBS bgonav::harness nlohmann_json::nlohmann_json)
+if(TARGET bgonav_cli_tests)
+  add_dependencies(bgonav_cli_tests bgonav_cli)
+  target_compile_definitions(bgonav_cli_tests PRIVATE BGONAV_CLI="$<TARGET_FILE:bgonav_cli>")
+endif()

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "bgonav/world/ClearanceSource.h"
+#include "bgonav/world/Geometry.h"
+
+namespace bgonav
+{
+    /** \brief A world of static obstacles held as FCL boxes in a dynamic AABB tree.
+
+        Queries take the radius of the body (a sphere; a disc in 2D, where boxes are extruded along
+        z and every query point has z = 0). All queries are const and thread-safe: each builds its own
+        FCL query object, as OMPL's parallel planners and MoveIt's ParallelPlan require. */
+    class World : public ClearanceSource
+    {
+    public:
+        /** \brief dimension is 2 or 3. Boxes with a zero or negative extent throw InputError. */
+        World(int dimension, const Bounds &bounds, std::vector<Box> obstacles);
+        ~World() override;
+        World(World &&) noexcept;
+        World &operator=(World &&) noexcept;
+
+        int dimension() const { return dimension_; }
+        const Bounds &bounds() const { return bounds_; }
+        const std::vector<Box> &obstacles() const { return obstacles_; }
+
+        /** \brief p lies inside the bounds (x, y only in 2D). */
+        bool inBounds(const Eigen::Vector3d &p) const;
+
+        /** \brief A sphere of the given radius centred at p touches no obstacle (touching counts as
+            collision). Does not look at the bounds. */
+        bool isFree(const Eigen::Vector3d &p, double radius) const;
+
+        /** \brief Exact swept check: the sphere moved along the straight segment a -> b (a capsule)
+            touches no obstacle. */
+        bool isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const;
+
+        double distance(const Eigen::Vector3d &p) const override;
+
+    private:
+        struct Fcl;
+        int dimension_;
+        Bounds bounds_;
+        std::vector<Box> obstacles_;
+        std::unique_ptr<Fcl> fcl_;
+    };
+}  // namespace bgonav
