@@ -1,6 +1,6 @@
 # bgonav::harness — wires planners and controllers: simulation, sensor model, metrics, JSON/SVG output,
 # and the `bgonav` command-line tool.
-bgonav_add_library(harness PUBLIC_DEPS bgonav::ompl_plugins bgonav::dwa PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json)
+bgonav_add_library(harness PUBLIC_DEPS bgonav::ompl_plugins bgonav::dwa PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
 
 add_executable(bgonav_cli tools/bgonav_main.cpp)
 set_target_properties(bgonav_cli PROPERTIES OUTPUT_NAME bgonav RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
