@@ -1,5 +1,8 @@
 # Each benchmarks/*.cpp is one program that prints figures side by side with its peers.
 # They are built with the project but not run by the tests.
+if(NOT TARGET bgonav::harness)
+  return()
+endif()
 file(GLOB benchmark_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(source ${benchmark_sources})
   get_filename_component(name ${source} NAME_WE)
