@@ -46,7 +46,8 @@ if(BGONAV_BUILD_BENCHMARKS AND EXISTS "${PROJECT_SOURCE_DIR}/benchmarks/CMakeLis
   add_subdirectory(benchmarks)
 endif()
 
-install(EXPORT bgonavTargets NAMESPACE bgonav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bgonav)
+if(TARGET bgonav::world)
+  install(EXPORT bgonavTargets NAMESPACE bgonav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bgonav)
 configure_package_config_file(cmake/bgonavConfig.cmake.in
   "${PROJECT_BINARY_DIR}/bgonavConfig.cmake"
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bgonav)
