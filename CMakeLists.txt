@@ -48,6 +48,7 @@ endif()
 
 if(TARGET bgonav::world)
   install(EXPORT bgonavTargets NAMESPACE bgonav:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bgonav)
+endif()
 configure_package_config_file(cmake/bgonavConfig.cmake.in
   "${PROJECT_BINARY_DIR}/bgonavConfig.cmake"
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bgonav)
