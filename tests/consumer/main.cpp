@@ -1,0 +1,67 @@
+// Plain OMPL usage with the installed package: SimpleSetup, a lambda validity checker of the user's own,
+// and BGO-RRT-Connect dropped in where RRTConnect would be. Exits 0 only if the path is exactly valid.
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include <bgonav/ompl_plugins/BGORRTConnect.h>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+int main()
+{
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0.0);
+    bounds.setHigh(10.0);
+    space->setBounds(bounds);
+
+    // A wall x in [4, 6], y in [0, 8]: the path has to go around its top end.
+    auto inWall = [](double x, double y) { return x >= 4.0 && x <= 6.0 && y <= 8.0; };
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker([&](const ob::State *s) {
+        const auto *p = s->as<ob::RealVectorStateSpace::StateType>();
+        return !inWall(p->values[0], p->values[1]);
+    });
+    ss.getSpaceInformation()->setStateValidityCheckingResolution(0.001);
+
+    ob::ScopedState<> start(space), goal(space);
+    start[0] = 1.0;
+    start[1] = 1.0;
+    goal[0] = 9.0;
+    goal[1] = 1.0;
+    ss.setStartAndGoalStates(start, goal);
+    ss.setPlanner(std::make_shared<bgonav::BGORRTConnect>(ss.getSpaceInformation()));
+
+    const ob::PlannerStatus status = ss.solve(5.0);
+    if (status != ob::PlannerStatus::EXACT_SOLUTION)
+    {
+        std::cerr << "consumer: no exact solution: " << status.asString() << "\n";
+        return 1;
+    }
+    og::PathGeometric path = ss.getSolutionPath();
+    // Check the path with the user's own predicate, densely, independent of the planner.
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+    {
+        const auto *a = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
+        const auto *b = path.getState(i + 1)->as<ob::RealVectorStateSpace::StateType>();
+        for (int k = 0; k <= 2000; ++k)
+        {
+            const double t = k / 2000.0;
+            const double x = a->values[0] + t * (b->values[0] - a->values[0]);
+            const double y = a->values[1] + t * (b->values[1] - a->values[1]);
+            if (inWall(x, y))
+            {
+                std::cerr << "consumer: path enters the wall at (" << x << ", " << y << ")\n";
+                return 1;
+            }
+        }
+    }
+    std::cout << "consumer: BGO-RRT-Connect solved with " << path.getStateCount() << " states, length "
+              << path.length() << "\n";
+    return 0;
+}
