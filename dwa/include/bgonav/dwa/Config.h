@@ -1,0 +1,108 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace bgonav::dwa
+{
+    /** \brief How far ahead the dynamic window reaches: one control period (classic DWA, Fox et al.)
+        or the whole prediction horizon (EA-DWA, thesis 4.3.3; Nav2's StandardTrajectoryGenerator). */
+    enum class WindowKind
+    {
+        Period,
+        Horizon
+    };
+
+    /** \brief How each critic's raw scores are mapped to [0, 1] over the admissible candidates. */
+    enum class Normalization
+    {
+        MinMax,  ///< (s - min) / (max - min); all 1 when every candidate scores the same
+        Sum      ///< s / sum(s), the MATLAB-DWA lineage
+    };
+
+    enum class Method
+    {
+        Dwa,  ///< sampling controller (DWA and EA-DWA presets)
+        Apf   ///< artificial potential field (thesis 2.3)
+    };
+
+    /** \brief Every parameter of the local controllers. Field names are the YAML keys accepted by
+        setParameter() (see parameterNames()). Defaults are the thesis's T4 set and the `ea-dwa` preset. */
+    struct Config
+    {
+        std::string preset{"ea-dwa"};
+        Method method{Method::Dwa};
+
+        // UAV (scenario `uav:` block)
+        double radius{0.5};                      ///< m, disc footprint
+        double max_speed{2.0};                   ///< m/s; v in [0, max_speed]
+        double max_yaw_rate{0.3490658503988659}; ///< rad/s (pi/9); w in [-max, max]
+        double max_accel{0.2};                   ///< m/s^2
+        double max_yaw_accel{0.8726646259971648};///< rad/s^2 (5 pi/18)
+        double brake_decel{0.0};                 ///< m/s^2 used to stop; 0 means max_accel
+
+        // Sampling and prediction
+        double dt{0.1};        ///< s, control period
+        double horizon{3.0};   ///< s, prediction horizon T
+        double sub_step{0.1};  ///< s, rollout integration step
+        WindowKind window{WindowKind::Horizon};
+        int v_samples{20};
+        int w_samples{21};
+
+        // Critic weights (thesis a1..a4); 0 disables a critic
+        double heading_weight{0.05};
+        double clearance_weight{0.05};
+        double velocity_weight{0.35};
+        double angular_change_weight{0.15};
+        double clearance_cap{0.0};  ///< m; 0 means r1
+        Normalization normalization{Normalization::MinMax};
+
+        // Dual danger ranges (thesis 4.3.2)
+        bool danger_ranges{true};
+        double r1{3.0};  ///< m, controllable danger distance (surface to surface)
+        double r2{2.0};  ///< m, extreme danger distance, r2 < r1
+        /** \brief In the extreme zone, re-target the sub-goal to the next key point when the straight
+            segment to it is statically clear (the "replan toward the next waypoint"). */
+        bool replan_advance{true};
+
+        // Sub-goals
+        double reach_radius{1.0};    ///< m, switch to the next key point within this distance
+        double goal_tolerance{0.5};  ///< m, the last key point counts as reached within this distance
+
+        // Key-point extraction (thesis 4.4)
+        double keypoint_safety{1.0};            ///< m, clearance a shortcut segment must keep (from the centre)
+        double keypoint_angle_tolerance{0.0873};///< rad (5 deg): turns below this are collinear
+        double keypoint_check_step{0.1};        ///< m, sampling step along a shortcut segment
+
+        // Artificial potential field (thesis 2.3)
+        double apf_attractive_gain{1.0};  ///< alpha
+        double apf_repulsive_gain{2.0};   ///< lambda
+        double apf_influence{3.0};        ///< D0, m
+        double apf_heading_gain{1.5};     ///< yaw-rate command per rad of heading error
+
+        double effectiveClearanceCap() const { return clearance_cap > 0.0 ? clearance_cap : r1; }
+        double effectiveBrakeDecel() const { return brake_decel > 0.0 ? brake_decel : max_accel; }
+    };
+
+    /** \brief Presets: `dwa` (one-period window; Heading, Dist, Vel; no danger ranges), `ea-dwa`
+        (horizon window; + Ang; danger ranges), `apf`. Weights a1..a4 = 0.05, 0.05, 0.35, 0.15 (a4 = 0 for
+        `dwa`). Throws InputError("", "local", ...) for an unknown name. */
+    Config makePreset(const std::string &name);
+
+    /** \brief Sets one numeric field by its YAML name (booleans as 0/1; `window` 0 = period,
+        1 = horizon). Aliases a1..a4 are the four weights. Throws InputError naming the field for an
+        unknown name, NaN or infinity, a negative limit, zero samples, r2 >= r1 (checked against the
+        other range), ... */
+    void setParameter(Config &config, const std::string &name, double value);
+
+    /** \brief Sets an enum field by name: `window` (period|horizon), `normalization` (minmax|sum),
+        `method` (dwa|apf). Numeric fields are also accepted as text. Throws InputError. */
+    void setParameter(Config &config, const std::string &name, const std::string &value);
+
+    /** \brief All names setParameter() accepts, for 1:1 mapping from YAML. */
+    std::vector<std::string> parameterNames();
+
+    /** \brief Checks the whole config (what setParameter checks field by field, plus cross-field
+        constraints such as r2 < r1 and sub_step <= horizon). Throws InputError(file, field, ...). */
+    void validate(const Config &config, const std::string &file = "");
+}  // namespace bgonav::dwa

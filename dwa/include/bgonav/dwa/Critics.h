@@ -1,0 +1,88 @@
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "bgonav/dwa/Config.h"
+#include "bgonav/dwa/Types.h"
+
+namespace bgonav::dwa
+{
+    /** \brief What critics may look at once per control step (like Nav2's prepare()). */
+    struct CriticContext
+    {
+        UavState state;
+        Eigen::Vector2d subGoal{Eigen::Vector2d::Zero()};
+    };
+
+    /** \brief A scoring term in the style of Nav2 DWB: a name, a scale (the thesis weight) and a raw
+        score per candidate. Unlike DWB, a raw score is a goodness measure (higher is better); the
+        controller normalises each critic's scores over the admissible candidates to [0, 1] and
+        maximises the weighted sum (NOTES 3). Scoring is side-effect free. */
+    class TrajectoryCritic
+    {
+    public:
+        TrajectoryCritic(std::string name, double scale) : name_(std::move(name)), scale_(scale) {}
+        virtual ~TrajectoryCritic() = default;
+
+        const std::string &name() const { return name_; }
+        double scale() const { return scale_; }
+        void setScale(double scale) { scale_ = scale; }
+
+        virtual void prepare(const CriticContext &context) { context_ = context; }
+        virtual double scoreTrajectory(const Trajectory &trajectory) const = 0;
+
+    protected:
+        CriticContext context_;
+
+    private:
+        std::string name_;
+        double scale_;
+    };
+
+    /** \brief Heading = 1 - |angle from the predicted end pose's heading to the bearing of the sub-goal| / pi. */
+    class HeadingCritic : public TrajectoryCritic
+    {
+    public:
+        explicit HeadingCritic(double scale) : TrajectoryCritic("Heading", scale) {}
+        double scoreTrajectory(const Trajectory &trajectory) const override;
+    };
+
+    /** \brief Dist = min clearance along the rollout (already capped by the generator) / cap. */
+    class ClearanceCritic : public TrajectoryCritic
+    {
+    public:
+        ClearanceCritic(double scale, double cap) : TrajectoryCritic("Dist", scale), cap_(cap) {}
+        double scoreTrajectory(const Trajectory &trajectory) const override;
+
+    private:
+        double cap_;
+    };
+
+    /** \brief Vel = sampled v / max_speed. */
+    class VelocityCritic : public TrajectoryCritic
+    {
+    public:
+        VelocityCritic(double scale, double maxSpeed) : TrajectoryCritic("Vel", scale), max_speed_(maxSpeed) {}
+        double scoreTrajectory(const Trajectory &trajectory) const override;
+
+    private:
+        double max_speed_;
+    };
+
+    /** \brief Ang = (pi - |theta_end - theta_start|) / pi over the rollout (turn clamped at pi). */
+    class AngularChangeCritic : public TrajectoryCritic
+    {
+    public:
+        explicit AngularChangeCritic(double scale) : TrajectoryCritic("Ang", scale) {}
+        double scoreTrajectory(const Trajectory &trajectory) const override;
+    };
+
+    /** \brief Maps raw scores to [0, 1] over the candidates (see Normalization). Empty in, empty out. */
+    std::vector<double> normalizeScores(const std::vector<double> &raw, Normalization kind);
+    /** \brief In-place variant used in the control loop (no allocation). */
+    void normalizeScoresInPlace(std::vector<double> &scores, Normalization kind);
+}  // namespace bgonav::dwa

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "bgonav/dwa/Config.h"
+#include "bgonav/dwa/Types.h"
+
+namespace bgonav::dwa
+{
+    struct DangerAssessment
+    {
+        DangerZone zone{DangerZone::Safe};
+        double distance{std::numeric_limits<double>::infinity()};  ///< to the nearest mover, surface to surface
+        std::size_t nearest{0};  ///< index of the nearest mover (valid when distance is finite)
+    };
+
+    /** \brief The dual danger ranges (thesis 4.3.2), applied outside the critics like Nav2's collision
+        monitor. d is the surface-to-surface distance from the UAV disc to a mover box at the current time.
+        d > r1: Safe; r2 < d <= r1: Controllable (the window's v is capped at v_current / 2, or at the
+        window's lowest v when halving is not reachable); d <= r2: Extreme (the window's v collapses to 0
+        target, the command brakes at brake_decel). Disabled (always Safe) when danger_ranges is false. */
+    class DangerGovernor
+    {
+    public:
+        explicit DangerGovernor(const Config &config) : config_(config) {}
+
+        DangerAssessment assess(const UavState &state, const std::vector<PerceivedObstacle> &movers) const;
+
+        /** \brief The window after the zone's speed cap. */
+        VelocityWindow limitWindow(const VelocityWindow &window, DangerZone zone, double currentSpeed) const;
+
+    private:
+        Config config_;
+    };
+}  // namespace bgonav::dwa

@@ -1,0 +1,42 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "bgonav/dwa/Critics.h"
+#include "bgonav/dwa/DangerGovernor.h"
+#include "bgonav/dwa/LocalPlanner.h"
+#include "bgonav/dwa/TrajectoryGenerator.h"
+
+namespace bgonav::dwa
+{
+    /** \brief DWA / EA-DWA. Each step: sub-goal switching; danger assessment (governor caps the window);
+        window (period or horizon); v_samples x w_samples targets (+ an exact w = 0 when the window
+        crosses it); rollouts that collide are discarded; each critic's raw scores are normalised over
+        the admissible set and the weighted sum is maximised (ties: the first sample in v-major order).
+        No admissible candidate: brake at brake_decel. Extreme zone: stop (brake) and, when replan_advance
+        is on and the straight segment to the next key point keeps clearance > radius, re-target the
+        sub-goal to it (once per entry into the zone). */
+    class DwaController : public LocalPlanner
+    {
+    public:
+        DwaController(const Config &config, const ClearanceSource &statics);
+
+        std::string name() const override;
+        void reset() override;
+        ControlOutput step(const UavState &state, const std::vector<PerceivedObstacle> &movers) override;
+
+        const std::vector<std::unique_ptr<TrajectoryCritic>> &critics() const { return critics_; }
+
+    private:
+        TrajectoryGenerator generator_;
+        DangerGovernor governor_;
+        std::vector<std::unique_ptr<TrajectoryCritic>> critics_;
+        bool in_extreme_{false};
+        // Scratch reused across steps (no allocation in the loop once sized).
+        Trajectory scratch_;
+        std::vector<double> sample_v_, sample_w_;
+        std::vector<std::vector<double>> raw_;
+        std::vector<double> total_;
+    };
+}  // namespace bgonav::dwa

@@ -1,0 +1,40 @@
+#pragma once
+
+#include <vector>
+
+#include "bgonav/dwa/Config.h"
+#include "bgonav/dwa/Types.h"
+#include "bgonav/world/ClearanceSource.h"
+
+namespace bgonav::dwa
+{
+    /** \brief Rolls a target velocity out over the horizon with the unicycle model and checks it for
+        collision (NOTES 1). Per sub-step h: the simulated velocity is ramped toward the target by at most
+        max_accel*h (max_yaw_accel*h), as Nav2's StandardTrajectoryGenerator does, then
+        x += v cos(theta) h, y += v sin(theta) h, theta += w h. Every pose after the start is checked
+        against the static obstacles (ClearanceSource::distance - radius <= 0) and against every mover
+        box at that pose's time (constant-velocity prediction); the first collision ends the rollout.
+
+        Static clearance is queried only where it can matter: the clearance of a point is Lipschitz, so
+        after a query at distance c the next query is skipped while c - sqrt(2) * travelled > cap
+        (sqrt(2) covers bilinear distance fields); the capped minimum stays exact. */
+    class TrajectoryGenerator
+    {
+    public:
+        TrajectoryGenerator(const Config &config, const ClearanceSource &statics);
+
+        /** \brief Fills trajectory (poses reserved once, no allocation after the first call) and returns
+            false when it collides within the horizon. trajectory.minClearance is the capped minimum
+            surface distance to static and moving obstacles. */
+        bool generate(const UavState &start, double targetV, double targetW,
+                      const std::vector<PerceivedObstacle> &movers, Trajectory &trajectory) const;
+
+        int steps() const { return steps_; }
+
+    private:
+        Config config_;
+        const ClearanceSource *statics_;
+        int steps_;
+        double cap_;
+    };
+}  // namespace bgonav::dwa
