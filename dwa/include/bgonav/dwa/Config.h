@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace bgonav::dwa
@@ -98,6 +99,11 @@ namespace bgonav::dwa
     /** \brief Sets an enum field by name: `window` (period|horizon), `normalization` (minmax|sum),
         `method` (dwa|apf). Numeric fields are also accepted as text. Throws InputError. */
     void setParameter(Config &config, const std::string &name, const std::string &value);
+
+    /** \brief Sets several parameters (text values, as read from YAML) in any order, then validates the
+        result, so cross-field constraints such as r2 < r1 do not depend on the order of the keys. */
+    void applyParameters(Config &config, const std::vector<std::pair<std::string, std::string>> &values,
+                         const std::string &file = "");
 
     /** \brief All names setParameter() accepts, for 1:1 mapping from YAML. */
     std::vector<std::string> parameterNames();

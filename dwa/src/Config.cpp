@@ -1,0 +1,276 @@
+#include "bgonav/dwa/Config.h"
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include "bgonav/world/Errors.h"
+
+namespace bgonav::dwa
+{
+    namespace
+    {
+        enum class Kind
+        {
+            NonNegative,  ///< limits, gains, weights: >= 0
+            Positive,     ///< periods, strictly positive sizes
+            Samples,      ///< integer >= 1
+            Flag          ///< 0 or 1
+        };
+
+        struct Field
+        {
+            Kind kind;
+            std::function<double &(Config &)> ref;
+        };
+
+        const std::map<std::string, Field> &fields()
+        {
+            static const std::map<std::string, Field> table = [] {
+                std::map<std::string, Field> t;
+                auto add = [&t](const char *name, Kind kind, double Config::*member) {
+                    t[name] = Field{kind, [member](Config &c) -> double & { return c.*member; }};
+                };
+                add("radius", Kind::NonNegative, &Config::radius);
+                add("max_speed", Kind::Positive, &Config::max_speed);
+                add("max_yaw_rate", Kind::Positive, &Config::max_yaw_rate);
+                add("max_accel", Kind::Positive, &Config::max_accel);
+                add("max_yaw_accel", Kind::Positive, &Config::max_yaw_accel);
+                add("brake_decel", Kind::NonNegative, &Config::brake_decel);
+                add("dt", Kind::Positive, &Config::dt);
+                add("horizon", Kind::Positive, &Config::horizon);
+                add("sub_step", Kind::Positive, &Config::sub_step);
+                add("heading_weight", Kind::NonNegative, &Config::heading_weight);
+                add("clearance_weight", Kind::NonNegative, &Config::clearance_weight);
+                add("velocity_weight", Kind::NonNegative, &Config::velocity_weight);
+                add("angular_change_weight", Kind::NonNegative, &Config::angular_change_weight);
+                add("a1", Kind::NonNegative, &Config::heading_weight);
+                add("a2", Kind::NonNegative, &Config::clearance_weight);
+                add("a3", Kind::NonNegative, &Config::velocity_weight);
+                add("a4", Kind::NonNegative, &Config::angular_change_weight);
+                add("clearance_cap", Kind::NonNegative, &Config::clearance_cap);
+                add("r1", Kind::Positive, &Config::r1);
+                add("r2", Kind::NonNegative, &Config::r2);
+                add("reach_radius", Kind::Positive, &Config::reach_radius);
+                add("goal_tolerance", Kind::Positive, &Config::goal_tolerance);
+                add("keypoint_safety", Kind::NonNegative, &Config::keypoint_safety);
+                add("keypoint_angle_tolerance", Kind::NonNegative, &Config::keypoint_angle_tolerance);
+                add("keypoint_check_step", Kind::Positive, &Config::keypoint_check_step);
+                add("apf_attractive_gain", Kind::Positive, &Config::apf_attractive_gain);
+                add("apf_repulsive_gain", Kind::NonNegative, &Config::apf_repulsive_gain);
+                add("apf_influence", Kind::Positive, &Config::apf_influence);
+                add("apf_heading_gain", Kind::Positive, &Config::apf_heading_gain);
+                return t;
+            }();
+            return table;
+        }
+
+        std::string text(double v)
+        {
+            std::ostringstream s;
+            s << v;
+            return s.str();
+        }
+
+        void checkValue(const std::string &file, const std::string &name, Kind kind, double value)
+        {
+            if (!std::isfinite(value))
+                throw InputError(file, name, "expected a finite number, got " + text(value));
+            switch (kind)
+            {
+                case Kind::NonNegative:
+                    if (value < 0.0)
+                        throw InputError(file, name, "expected a value >= 0, got " + text(value));
+                    break;
+                case Kind::Positive:
+                    if (value <= 0.0)
+                        throw InputError(file, name, "expected a value > 0, got " + text(value));
+                    break;
+                case Kind::Samples:
+                    if (value < 1.0 || value != std::floor(value) || value > 10000.0)
+                        throw InputError(file, name, "expected a whole number of samples in [1, 10000], got " + text(value));
+                    break;
+                case Kind::Flag:
+                    if (value != 0.0 && value != 1.0)
+                        throw InputError(file, name, "expected 0 or 1 (false or true), got " + text(value));
+                    break;
+            }
+        }
+    }  // namespace
+
+    Config makePreset(const std::string &name)
+    {
+        Config c;  // the defaults are the ea-dwa preset with the thesis's T4 numbers
+        c.preset = name;
+        if (name == "ea-dwa")
+            return c;
+        if (name == "dwa")
+        {
+            c.window = WindowKind::Period;
+            c.angular_change_weight = 0.0;
+            c.danger_ranges = false;
+            c.replan_advance = false;
+            return c;
+        }
+        if (name == "apf")
+        {
+            c.method = Method::Apf;
+            c.danger_ranges = false;
+            c.replan_advance = false;
+            c.angular_change_weight = 0.0;
+            return c;
+        }
+        throw InputError("", "local", "unknown local planner preset '" + name + "' (expected dwa, ea-dwa or apf)");
+    }
+
+    void setParameter(Config &config, const std::string &name, double value)
+    {
+        if (name == "v_samples" || name == "w_samples")
+        {
+            checkValue("", name, Kind::Samples, value);
+            (name == "v_samples" ? config.v_samples : config.w_samples) = static_cast<int>(value);
+            return;
+        }
+        if (name == "danger_ranges" || name == "replan_advance")
+        {
+            checkValue("", name, Kind::Flag, value);
+            (name == "danger_ranges" ? config.danger_ranges : config.replan_advance) = value != 0.0;
+            return;
+        }
+        if (name == "window")
+        {
+            checkValue("", name, Kind::Flag, value);
+            config.window = value != 0.0 ? WindowKind::Horizon : WindowKind::Period;
+            return;
+        }
+        const auto it = fields().find(name);
+        if (it == fields().end())
+            throw InputError("", name, "unknown local planner parameter");
+        checkValue("", name, it->second.kind, value);
+        if (name == "r1" && value <= config.r2)
+            throw InputError("", name, "expected r1 > r2 = " + text(config.r2) + ", got " + text(value));
+        if (name == "r2" && value >= config.r1)
+            throw InputError("", name, "expected r2 < r1 = " + text(config.r1) + ", got " + text(value));
+        it->second.ref(config) = value;
+    }
+
+    void setParameter(Config &config, const std::string &name, const std::string &value)
+    {
+        if (name == "window")
+        {
+            if (value == "period")
+                config.window = WindowKind::Period;
+            else if (value == "horizon")
+                config.window = WindowKind::Horizon;
+            else
+                throw InputError("", name, "expected period or horizon, got '" + value + "'");
+            return;
+        }
+        if (name == "normalization")
+        {
+            if (value == "minmax")
+                config.normalization = Normalization::MinMax;
+            else if (value == "sum")
+                config.normalization = Normalization::Sum;
+            else
+                throw InputError("", name, "expected minmax or sum, got '" + value + "'");
+            return;
+        }
+        if (name == "method")
+        {
+            if (value == "dwa")
+                config.method = Method::Dwa;
+            else if (value == "apf")
+                config.method = Method::Apf;
+            else
+                throw InputError("", name, "expected dwa or apf, got '" + value + "'");
+            return;
+        }
+        if (value == "true" || value == "false")
+        {
+            setParameter(config, name, value == "true" ? 1.0 : 0.0);
+            return;
+        }
+        std::size_t used = 0;
+        double number = 0.0;
+        try
+        {
+            number = std::stod(value, &used);
+        }
+        catch (const std::exception &)
+        {
+            used = 0;
+        }
+        if (used == 0 || used != value.size())
+        {
+            if (name != "v_samples" && name != "w_samples" && name != "danger_ranges" && name != "replan_advance" &&
+                fields().count(name) == 0)
+                throw InputError("", name, "unknown local planner parameter");
+            throw InputError("", name, "expected a number, got '" + value + "'");
+        }
+        setParameter(config, name, number);
+    }
+
+    std::vector<std::string> parameterNames()
+    {
+        std::vector<std::string> names{"window", "normalization", "method", "v_samples", "w_samples",
+                                       "danger_ranges", "replan_advance"};
+        for (const auto &[name, field] : fields())
+            names.push_back(name);
+        return names;
+    }
+
+    void validate(const Config &c, const std::string &file)
+    {
+        Config copy = c;
+        for (const auto &[name, field] : fields())
+            checkValue(file, name, field.kind, field.ref(copy));
+        checkValue(file, "v_samples", Kind::Samples, c.v_samples);
+        checkValue(file, "w_samples", Kind::Samples, c.w_samples);
+        if (c.r2 >= c.r1)
+            throw InputError(file, "r2", "expected r2 < r1 = " + text(c.r1) + ", got " + text(c.r2));
+        if (c.sub_step > c.horizon)
+            throw InputError(file, "sub_step", "expected sub_step <= horizon = " + text(c.horizon) + ", got " +
+                                                   text(c.sub_step));
+        if (c.horizon / c.sub_step > 100000.0)
+            throw InputError(file, "sub_step", "more than 100000 rollout steps per horizon");
+        if (c.dt > c.horizon)
+            throw InputError(file, "dt", "expected dt <= horizon = " + text(c.horizon) + ", got " + text(c.dt));
+    }
+}  // namespace bgonav::dwa
+
+namespace bgonav::dwa
+{
+    void applyParameters(Config &config, const std::vector<std::pair<std::string, std::string>> &values,
+                         const std::string &file)
+    {
+        Config result = config;
+        // Field-level checks first with the cross-field r1/r2 check suspended: set r1/r2 last, together.
+        double r1 = result.r1, r2 = result.r2;
+        for (const auto &[name, value] : values)
+        {
+            try
+            {
+                if (name == "r1" || name == "r2")
+                {
+                    Config probe;
+                    probe.r1 = 1e300;
+                    probe.r2 = 0.0;
+                    setParameter(probe, name, value);
+                    (name == "r1" ? r1 : r2) = name == "r1" ? probe.r1 : probe.r2;
+                }
+                else
+                    setParameter(result, name, value);
+            }
+            catch (const InputError &e)
+            {
+                throw InputError(file, e.field(), e.reason());
+            }
+        }
+        result.r1 = r1;
+        result.r2 = r2;
+        validate(result, file);
+        config = result;
+    }
+}  // namespace bgonav::dwa

@@ -1,0 +1,62 @@
+#include "bgonav/dwa/Critics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bgonav/dwa/Geometry2D.h"
+
+namespace bgonav::dwa
+{
+    double HeadingCritic::scoreTrajectory(const Trajectory &trajectory) const
+    {
+        const Pose2D &end = trajectory.poses.back();
+        const double dx = context_.subGoal.x() - end.x;
+        const double dy = context_.subGoal.y() - end.y;
+        if (dx == 0.0 && dy == 0.0)
+            return 1.0;  // at the sub-goal every heading is as good
+        const double error = std::abs(wrapAngle(std::atan2(dy, dx) - end.heading));
+        return 1.0 - error / M_PI;
+    }
+
+    double ClearanceCritic::scoreTrajectory(const Trajectory &trajectory) const
+    {
+        return std::clamp(trajectory.minClearance, 0.0, cap_) / cap_;
+    }
+
+    double VelocityCritic::scoreTrajectory(const Trajectory &trajectory) const
+    {
+        return trajectory.v / max_speed_;
+    }
+
+    double AngularChangeCritic::scoreTrajectory(const Trajectory &trajectory) const
+    {
+        const double turn = std::min(M_PI, std::abs(trajectory.poses.back().heading - trajectory.poses.front().heading));
+        return (M_PI - turn) / M_PI;
+    }
+
+    void normalizeScoresInPlace(std::vector<double> &scores, Normalization kind)
+    {
+        if (scores.empty())
+            return;
+        if (kind == Normalization::MinMax)
+        {
+            const auto [lo, hi] = std::minmax_element(scores.begin(), scores.end());
+            const double min = *lo, range = *hi - *lo;
+            for (double &s : scores)
+                s = range > 1e-12 ? (s - min) / range : 1.0;
+            return;
+        }
+        double sum = 0.0;
+        for (double s : scores)
+            sum += s;
+        for (double &s : scores)
+            s = sum > 1e-12 ? s / sum : 1.0 / static_cast<double>(scores.size());
+    }
+
+    std::vector<double> normalizeScores(const std::vector<double> &raw, Normalization kind)
+    {
+        std::vector<double> out = raw;
+        normalizeScoresInPlace(out, kind);
+        return out;
+    }
+}  // namespace bgonav::dwa

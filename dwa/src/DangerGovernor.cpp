@@ -1,0 +1,46 @@
+#include "bgonav/dwa/DangerGovernor.h"
+
+#include <algorithm>
+
+#include "bgonav/dwa/Geometry2D.h"
+
+namespace bgonav::dwa
+{
+    DangerAssessment DangerGovernor::assess(const UavState &state, const std::vector<PerceivedObstacle> &movers) const
+    {
+        DangerAssessment result;
+        const Eigen::Vector2d p = state.position();
+        for (std::size_t i = 0; i < movers.size(); ++i)
+        {
+            const double d = moverClearance(p, config_.radius, movers[i]);
+            if (d < result.distance)
+            {
+                result.distance = d;
+                result.nearest = i;
+            }
+        }
+        if (!config_.danger_ranges)
+            return result;
+        if (result.distance <= config_.r2)
+            result.zone = DangerZone::Extreme;
+        else if (result.distance <= config_.r1)
+            result.zone = DangerZone::Controllable;
+        return result;
+    }
+
+    VelocityWindow DangerGovernor::limitWindow(const VelocityWindow &window, DangerZone zone, double currentSpeed) const
+    {
+        VelocityWindow limited = window;
+        if (zone == DangerZone::Controllable)
+        {
+            const double half = std::max(0.0, currentSpeed) / 2.0;
+            limited.vMax = std::min(window.vMax, std::max(window.vMin, half));
+        }
+        else if (zone == DangerZone::Extreme)
+        {
+            limited.vMin = 0.0;
+            limited.vMax = 0.0;
+        }
+        return limited;
+    }
+}  // namespace bgonav::dwa

@@ -1,0 +1,156 @@
+#include "bgonav/dwa/DwaController.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bgonav/dwa/Geometry2D.h"
+#include "bgonav/dwa/KeyPoints.h"
+#include "bgonav/dwa/Window.h"
+
+namespace bgonav::dwa
+{
+    DwaController::DwaController(const Config &config, const ClearanceSource &statics)
+      : LocalPlanner(config, statics), generator_(config_, statics), governor_(config_)
+    {
+        // Cheap critics first; a zero weight leaves a critic out, as DWB skips scale 0.
+        if (config_.velocity_weight > 0.0)
+            critics_.push_back(std::make_unique<VelocityCritic>(config_.velocity_weight, config_.max_speed));
+        if (config_.heading_weight > 0.0)
+            critics_.push_back(std::make_unique<HeadingCritic>(config_.heading_weight));
+        if (config_.angular_change_weight > 0.0)
+            critics_.push_back(std::make_unique<AngularChangeCritic>(config_.angular_change_weight));
+        if (config_.clearance_weight > 0.0)
+            critics_.push_back(std::make_unique<ClearanceCritic>(config_.clearance_weight,
+                                                                 config_.effectiveClearanceCap()));
+        raw_.resize(critics_.size());
+        const std::size_t capacity = static_cast<std::size_t>(config_.v_samples) * (config_.w_samples + 1);
+        for (auto &r : raw_)
+            r.reserve(capacity);
+        total_.reserve(capacity);
+        sample_v_.reserve(capacity);
+        sample_w_.reserve(capacity);
+        scratch_.poses.reserve(static_cast<std::size_t>(generator_.steps()) + 1);
+    }
+
+    std::string DwaController::name() const { return config_.preset.empty() ? "dwa" : config_.preset; }
+
+    void DwaController::reset()
+    {
+        LocalPlanner::reset();
+        in_extreme_ = false;
+    }
+
+    ControlOutput DwaController::step(const UavState &state, const std::vector<PerceivedObstacle> &movers)
+    {
+        const Eigen::Vector2d position = state.position();
+        if (tracker_.empty())
+            return brakingOutput(state);
+        tracker_.update(position);
+
+        const DangerAssessment danger = governor_.assess(state, movers);
+        bool replanned = false;
+        if (danger.zone == DangerZone::Extreme)
+        {
+            // "Replan toward the next waypoint": once per entry into the zone, skip the current sub-goal
+            // when the straight way to the next key point is statically free for the UAV's disc.
+            if (!in_extreme_ && config_.replan_advance && !tracker_.atLast() &&
+                segmentKeepsClearance(position, tracker_.next(), statics_, config_.radius, config_.keypoint_check_step))
+                replanned = tracker_.advance();
+            in_extreme_ = true;
+        }
+        else
+            in_extreme_ = false;
+
+        if (tracker_.goalReached(position))
+        {
+            ControlOutput out = brakingOutput(state);
+            out.goalReached = true;
+            out.zone = danger.zone;
+            out.nearestMoverDistance = danger.distance;
+            return out;
+        }
+
+        CriticContext context;
+        context.state = state;
+        context.subGoal = tracker_.current();
+        for (auto &critic : critics_)
+            critic->prepare(context);
+
+        const double v0 = std::clamp(state.v, 0.0, config_.max_speed);
+        const double w0 = std::clamp(state.w, -config_.max_yaw_rate, config_.max_yaw_rate);
+        const VelocityWindow window = governor_.limitWindow(computeWindow(config_, v0, w0), danger.zone, v0);
+
+        const int nv = window.vMax > window.vMin ? config_.v_samples : 1;
+        const int nw = window.wMax > window.wMin ? config_.w_samples : 1;
+        bool zeroSampled = window.wMin > 0.0 || window.wMax < 0.0;
+        for (auto &r : raw_)
+            r.clear();
+        sample_v_.clear();
+        sample_w_.clear();
+        std::size_t candidates = 0;
+        auto evaluate = [&](double v, double w) {
+            ++candidates;
+            if (!generator_.generate(state, v, w, movers, scratch_))
+                return;
+            sample_v_.push_back(v);
+            sample_w_.push_back(w);
+            for (std::size_t c = 0; c < critics_.size(); ++c)
+                raw_[c].push_back(critics_[c]->scoreTrajectory(scratch_));
+        };
+        for (int i = 0; i < nv; ++i)
+        {
+            const double v = sampleAt(window.vMin, window.vMax, nv, i);
+            for (int j = 0; j < nw; ++j)
+            {
+                const double w = sampleAt(window.wMin, window.wMax, nw, j);
+                zeroSampled = zeroSampled || w == 0.0;
+                evaluate(v, w);
+            }
+            if (!zeroSampled)
+                evaluate(v, 0.0);  // flying straight is always a candidate when the window allows it
+        }
+
+        ControlOutput out;
+        out.zone = danger.zone;
+        out.nearestMoverDistance = danger.distance;
+        out.stopped = danger.zone == DangerZone::Extreme;
+        out.replanned = replanned;
+        out.candidates = candidates;
+        out.admissible = sample_v_.size();
+        out.window = window;
+        out.subGoal = tracker_.current();
+        out.subGoalIndex = tracker_.index();
+
+        if (sample_v_.empty())
+        {
+            ControlOutput brake = brakingOutput(state);
+            out.v = brake.v;
+            out.w = brake.w;
+            out.noAdmissible = true;
+            return out;
+        }
+
+        total_.assign(sample_v_.size(), 0.0);
+        for (std::size_t c = 0; c < critics_.size(); ++c)
+        {
+            normalizeScoresInPlace(raw_[c], config_.normalization);
+            const double scale = critics_[c]->scale();
+            for (std::size_t k = 0; k < total_.size(); ++k)
+                total_[k] += scale * raw_[c][k];
+        }
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < total_.size(); ++k)
+            if (total_[k] > total_[best])
+                best = k;
+
+        out.targetV = sample_v_[best];
+        out.targetW = sample_w_[best];
+        out.score = total_[best];
+        generator_.generate(state, out.targetV, out.targetW, movers, out.chosen);
+        out.v = approach(v0, out.targetV, config_.max_accel * config_.dt);
+        out.w = approach(w0, out.targetW, config_.max_yaw_accel * config_.dt);
+        if (out.stopped)
+            out.v = std::max(0.0, v0 - config_.effectiveBrakeDecel() * config_.dt);
+        return out;
+    }
+}  // namespace bgonav::dwa

@@ -1,0 +1,102 @@
+#include "bgonav/dwa/TrajectoryGenerator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "bgonav/dwa/Geometry2D.h"
+
+namespace bgonav::dwa
+{
+    namespace
+    {
+        // Bilinear interpolation of a 1-Lipschitz grid can change by up to sqrt(2) per metre.
+        constexpr double kLipschitz = 1.4142135623730951;
+    }
+
+    TrajectoryGenerator::TrajectoryGenerator(const Config &config, const ClearanceSource &statics)
+      : config_(config)
+      , statics_(&statics)
+      , steps_(std::max(1, static_cast<int>(std::ceil(config.horizon / config.sub_step - 1e-9))))
+      , cap_(config.effectiveClearanceCap())
+    {
+    }
+
+    bool TrajectoryGenerator::generate(const UavState &start, double targetV, double targetW,
+                                       const std::vector<PerceivedObstacle> &movers, Trajectory &trajectory) const
+    {
+        const double h = config_.sub_step;
+        const double dv = config_.max_accel * h;
+        const double dw = config_.max_yaw_accel * h;
+        const double radius = config_.radius;
+
+        trajectory.v = targetV;
+        trajectory.w = targetW;
+        trajectory.timeStep = h;
+        trajectory.poses.resize(static_cast<std::size_t>(steps_) + 1);
+        Pose2D *poses = trajectory.poses.data();
+
+        double x = start.x, y = start.y, theta = start.heading;
+        double v = std::clamp(start.v, 0.0, config_.max_speed);
+        double w = std::clamp(start.w, -config_.max_yaw_rate, config_.max_yaw_rate);
+        double c = std::cos(theta), s = std::sin(theta);
+        double rotC = 1.0, rotS = 0.0, rotW = 0.0;  // cached rotation by w*h
+        poses[0] = {x, y, theta};
+
+        double minClearance = cap_;
+        // Static clearance lower bound, carried forward between queries.
+        double lastQuery = -1.0;
+        double travelled = 0.0;
+
+        for (int k = 1; k <= steps_; ++k)
+        {
+            v = approach(v, targetV, dv);
+            w = approach(w, targetW, dw);
+            x += v * c * h;
+            y += v * s * h;
+            theta += w * h;
+            if (w != rotW)
+            {
+                rotW = w;
+                rotC = std::cos(w * h);
+                rotS = std::sin(w * h);
+            }
+            const double nc = c * rotC - s * rotS;
+            s = s * rotC + c * rotS;
+            c = nc;
+            poses[k] = {x, y, theta};
+
+            travelled += std::abs(v) * h;
+            if (lastQuery < 0.0 || lastQuery - kLipschitz * travelled <= cap_)
+            {
+                const double clearance = statics_->distance(Eigen::Vector3d(x, y, 0.0)) - radius;
+                if (clearance <= 0.0)
+                {
+                    trajectory.poses.resize(static_cast<std::size_t>(k) + 1);
+                    trajectory.minClearance = 0.0;
+                    return false;
+                }
+                minClearance = std::min(minClearance, clearance);
+                lastQuery = clearance;
+                travelled = 0.0;
+            }
+
+            const double t = k * h;
+            for (const PerceivedObstacle &m : movers)
+            {
+                const double d = pointBoxDistance(x, y, m.centre.x() + m.velocity.x() * t,
+                                                  m.centre.y() + m.velocity.y() * t, m.halfSize.x(),
+                                                  m.halfSize.y()) -
+                                 radius;
+                if (d <= 0.0)
+                {
+                    trajectory.poses.resize(static_cast<std::size_t>(k) + 1);
+                    trajectory.minClearance = 0.0;
+                    return false;
+                }
+                minClearance = std::min(minClearance, d);
+            }
+        }
+        trajectory.minClearance = minClearance;
+        return true;
+    }
+}  // namespace bgonav::dwa
