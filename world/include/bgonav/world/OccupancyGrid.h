@@ -22,6 +22,12 @@ namespace bgonav
         std::vector<std::uint8_t> occupied;  // width*height, row-major from row 0; 1 = occupied
 
         bool isOccupied(int col, int row) const { return occupied[std::size_t(row) * width + col] != 0; }
+        /** \brief Centre of cell (col, row) in metres. */
+        Eigen::Vector2d cellCenter(int col, int row) const
+        {
+            return origin + resolution * Eigen::Vector2d(col + 0.5, row + 0.5);
+        }
+        /** \brief The rectangle the grid covers (z = 0). */
         Bounds bounds() const;
     };
 
@@ -34,7 +40,23 @@ namespace bgonav
         (x, height-1-y). Passable: '.', 'G', 'S'; everything else is blocked. */
     OccupancyGrid loadMovingAiMap(const std::string &mapFile, double cellSize);
 
+    /** \brief Centre in metres of Moving AI cell (x, y) of a grid made by loadMovingAiMap.
+
+        Moving AI counts x = column from the left and y = row from the TOP of the file (y down); we put
+        the origin at the bottom-left corner of the map with y up. Moving AI cell (x, y) is therefore the
+        square [x*c, (x+1)*c] x [(H-1-y)*c, (H-y)*c] (c = cell size, H = map height), and its centre is
+        ((x + 0.5)*c, (H - y - 0.5)*c) (plus the grid origin, which loadMovingAiMap sets to 0). The map is
+        mirrored in y, which keeps every distance: an octile or Euclidean path length on the Moving AI
+        grid, times c, is the same length in metres here. */
+    Eigen::Vector2d movingAiCellCenter(const OccupancyGrid &grid, int x, int y);
+
+    /** \brief Inverse of movingAiCellCenter: the Moving AI cell (x, y) containing point p (metres), or
+        (-1, -1) when p lies outside the grid. */
+    Eigen::Vector2i movingAiCellAt(const OccupancyGrid &grid, const Eigen::Vector2d &p);
+
     /** \brief Merges occupied cells into few axis-aligned boxes (greedy maximal rectangles), so the
-        broad phase stays small on 512x512 maps. The union of the boxes is exactly the occupied set. */
+        broad phase stays small on 512x512 maps. The union of the boxes is exactly the occupied set
+        (every box lies inside it and every occupied cell lies in some box); boxes may overlap, which lets
+        crossing walls stay one box each. Boxes have z = 0. */
     std::vector<Box> mergeOccupiedCells(const OccupancyGrid &grid);
 }  // namespace bgonav

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "bgonav/world/Geometry.h"
+#include "bgonav/world/OccupancyGrid.h"
 #include "bgonav/world/World.h"
 
 namespace bgonav
@@ -18,11 +19,14 @@ namespace bgonav
         std::string file;   ///< where it was read from ("" when built in code)
         int dimension{2};
         Bounds bounds;
-        std::vector<Box> boxes;  ///< raw obstacles, not inflated
+        std::vector<Box> boxes;  ///< raw obstacles, not inflated (for a map: its merged occupied cells)
+        std::optional<OccupancyGrid> grid;  ///< the occupancy grid when the obstacles came from `map:`
+        std::string mapFile;                ///< that grid's file, resolved against the scenario's folder
         Eigen::Vector3d start{Eigen::Vector3d::Zero()};
-        std::optional<double> startHeading;  ///< radians, from `start: [x, y, heading]`
+        std::optional<double> startHeading;  ///< radians, from `start: [x, y, heading]` (3D: 4th number)
         Eigen::Vector3d goal{Eigen::Vector3d::Zero()};
-        double uavRadius{0.5};
+        std::optional<double> goalHeading;   ///< radians, from `goal: [x, y, heading]` (3D: 4th number)
+        double uavRadius{0.5};   ///< `uav: {radius}`, default 0.5 m
         double inflation{1.0};   ///< metres added to the radius for planning; default one cell
         double cellSize{1.0};    ///< grid cell (from the map) or `cell_size`, default 1 m
 
@@ -33,10 +37,15 @@ namespace bgonav
     };
 
     /** \brief Reads a scenario YAML:
-        `bounds: [xmin, ymin, xmax, ymax]` (or 6 numbers for 3D), `boxes: [[xmin, ymin, xmax, ymax], ...]`
-        (or 6 numbers each), `start`, `goal`, `uav: {radius}`, `inflation`, `cell_size`, or instead of
-        boxes `map: {ros: FILE.yaml}` / `map: {movingai: FILE.map, cell_size: m}` relative to the file.
-        Unknown keys are allowed. Throws InputError naming the file and field; also when start or goal
-        is out of bounds or inside an obstacle inflated by planningRadius(). */
+        `bounds: [xmin, ymin, xmax, ymax]` (or 6 numbers for 3D: xmin ymin zmin xmax ymax zmax),
+        `boxes: [[xmin, ymin, xmax, ymax], ...]` (or 6 numbers each), `start: [x, y]` or `[x, y, heading]`
+        (3D: [x, y, z] or [x, y, z, heading]), `goal` (same form), `uav: {radius}` (default 0.5),
+        `inflation` (default: one cell), `cell_size` (default 1 m), or instead of / besides boxes
+        `map: {ros: FILE.yaml}` / `map: {movingai: FILE.map, cell_size: m}` with paths relative to the
+        scenario file. With a map, `bounds` defaults to the grid's rectangle, `cell_size` is the map's
+        resolution (for Moving AI: `map.cell_size`, else the top-level `cell_size`, else 1 m) and maps are
+        2D only. Unknown keys are allowed (other modules read them). Throws InputError naming the file and
+        field; also when start or goal is out of bounds or inside an obstacle inflated by
+        planningRadius() (touching counts as inside), naming the obstacle. */
     Scenario loadScenario(const std::string &file);
 }  // namespace bgonav

@@ -1,0 +1,191 @@
+#include "bgonav/world/Scenario.h"
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "TextFile.h"
+#include "YamlFields.h"
+#include "bgonav/world/Errors.h"
+
+namespace bgonav
+{
+    namespace
+    {
+        using detail::formatNumber;
+        using detail::YamlFields;
+
+        std::string formatPoint(const Eigen::Vector3d &p, int dimension)
+        {
+            std::string s = "(" + formatNumber(p.x()) + ", " + formatNumber(p.y());
+            if (dimension == 3)
+                s += ", " + formatNumber(p.z());
+            return s + ")";
+        }
+
+        std::string formatBox(const Box &b, int dimension)
+        {
+            std::string s = "[" + formatNumber(b.min.x()) + ", " + formatNumber(b.min.y());
+            if (dimension == 3)
+                s += ", " + formatNumber(b.min.z());
+            s += ", " + formatNumber(b.max.x()) + ", " + formatNumber(b.max.y());
+            if (dimension == 3)
+                s += ", " + formatNumber(b.max.z());
+            return s + "]";
+        }
+
+        /** \brief [min..., max...] as a box, every extent positive. */
+        Box boxFromList(const YamlFields &f, const std::vector<double> &v, int dimension, const std::string &field)
+        {
+            Box b;
+            for (int i = 0; i < dimension; ++i)
+            {
+                b.min[i] = v[i];
+                b.max[i] = v[i + dimension];
+                if (!(b.max[i] > b.min[i]))
+                {
+                    static const char *axes = "xyz";
+                    f.fail(field, std::string("size along ") + axes[i] + " must be positive (" + axes[i] +
+                                      "max > " + axes[i] + "min), got " + formatBox(b, dimension));
+                }
+            }
+            return b;
+        }
+
+        double pointBoxDistance(const Eigen::Vector3d &p, const Box &b, int dimension)
+        {
+            double squared = 0.0;
+            for (int i = 0; i < dimension; ++i)
+            {
+                const double d = std::max({0.0, b.min[i] - p[i], p[i] - b.max[i]});
+                squared += d * d;
+            }
+            return std::sqrt(squared);
+        }
+
+        std::string requireFile(const YamlFields &f, const std::string &key)
+        {
+            const std::string path = detail::resolveRelative(f.file(), f.requiredString(key));
+            if (!std::ifstream(path))
+                f.fail(f.path(key), "cannot open '" + path + "'");
+            return path;
+        }
+
+        void readMap(const YamlFields &root, Scenario &s)
+        {
+            const YamlFields map = root.child("map");
+            const bool ros = map.has("ros"), movingAi = map.has("movingai");
+            if (ros == movingAi)
+                map.fail("map", "expected exactly one of 'ros: FILE.yaml' or 'movingai: FILE.map'");
+            if (ros)
+            {
+                s.mapFile = requireFile(map, "ros");
+                s.grid = loadRosMap(s.mapFile);
+            }
+            else
+            {
+                s.mapFile = requireFile(map, "movingai");
+                const double cellSize = map.optionalPositive("cell_size", root.optionalPositive("cell_size", 1.0));
+                s.grid = loadMovingAiMap(s.mapFile, cellSize);
+            }
+            s.cellSize = s.grid->resolution;
+            s.boxes = mergeOccupiedCells(*s.grid);
+        }
+
+        void readPose(const YamlFields &f, const std::string &key, int dimension, Eigen::Vector3d &position,
+                      std::optional<double> &heading)
+        {
+            const std::vector<double> v =
+                dimension == 2 ? f.requiredNumbers(key, {2, 3}) : f.requiredNumbers(key, {3, 4});
+            position = Eigen::Vector3d::Zero();
+            for (int i = 0; i < dimension; ++i)
+                position[i] = v[i];
+            if (int(v.size()) > dimension)
+                heading = v[dimension];
+        }
+
+        void checkPlaceable(const YamlFields &f, const std::string &key, const Scenario &s, const World &world)
+        {
+            const Eigen::Vector3d &p = key == "start" ? s.start : s.goal;
+            if (!world.inBounds(p))
+                f.fail(key, formatPoint(p, s.dimension) + " lies outside the bounds " +
+                                formatBox(s.bounds, s.dimension));
+            const double radius = s.planningRadius();
+            if (world.isFree(p, radius))
+                return;
+            for (std::size_t i = 0; i < s.boxes.size(); ++i)
+            {
+                const double d = pointBoxDistance(p, s.boxes[i], s.dimension);
+                if (d <= radius)
+                    f.fail(key, formatPoint(p, s.dimension) + " is inside the inflated obstacle " +
+                                    formatBox(s.boxes[i], s.dimension) + " (distance " + formatNumber(d) +
+                                    " m <= planning radius " + formatNumber(radius) + " m = uav.radius " +
+                                    formatNumber(s.uavRadius) + " + inflation " + formatNumber(s.inflation) + ")");
+            }
+            f.fail(key, formatPoint(p, s.dimension) + " is inside an obstacle inflated by the planning radius " +
+                            formatNumber(radius) + " m");
+        }
+    }  // namespace
+
+    World Scenario::makeWorld() const { return World(dimension, bounds, boxes); }
+
+    Scenario loadScenario(const std::string &file)
+    {
+        const YamlFields root(file, detail::loadYamlFile(file));
+        Scenario s;
+        s.file = file;
+
+        const bool hasMap = root.has("map");
+        if (hasMap)
+            readMap(root, s);
+
+        if (root.has("bounds"))
+        {
+            const std::vector<double> v =
+                hasMap ? root.requiredNumbers("bounds", {4}) : root.requiredNumbers("bounds", {4, 6});
+            s.dimension = v.size() == 4 ? 2 : 3;
+            s.bounds = boxFromList(root, v, s.dimension, "bounds");
+        }
+        else if (hasMap)
+            s.bounds = s.grid->bounds();
+        else
+            root.fail("bounds", "missing (a list [xmin, ymin, xmax, ymax] or 6 numbers for 3D is required)");
+
+        if (root.has("boxes"))
+        {
+            const YAML::Node list = root.node("boxes");
+            if (!list.IsSequence())
+                root.fail("boxes", "expected a list of boxes, each [xmin, ymin, xmax, ymax]" +
+                                       std::string(s.dimension == 3 ? " with 6 numbers" : ""));
+            for (std::size_t i = 0; i < list.size(); ++i)
+            {
+                const std::string field = "boxes[" + std::to_string(i) + "]";
+                const std::vector<double> v = root.numbers(list[i], field, {std::size_t(2 * s.dimension)});
+                s.boxes.push_back(boxFromList(root, v, s.dimension, field));
+            }
+        }
+
+        if (!hasMap)
+            s.cellSize = root.optionalPositive("cell_size", 1.0);
+        if (root.has("uav"))
+            s.uavRadius = root.child("uav").optionalNonNegative("radius", s.uavRadius);
+        s.inflation = root.optionalNonNegative("inflation", s.cellSize);
+
+        readPose(root, "start", s.dimension, s.start, s.startHeading);
+        readPose(root, "goal", s.dimension, s.goal, s.goalHeading);
+
+        World world = [&] {
+            try
+            {
+                return s.makeWorld();
+            }
+            catch (const InputError &e)
+            {
+                throw InputError(file, e.field(), e.reason());
+            }
+        }();
+        checkPlaceable(root, "start", s, world);
+        checkPlaceable(root, "goal", s, world);
+        return s;
+    }
+}  // namespace bgonav

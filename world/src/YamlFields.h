@@ -1,0 +1,193 @@
+#pragma once
+
+// Private helpers: typed, validated access to YAML fields, every failure an InputError naming the
+// file and the full field path (e.g. "uav.radius", "boxes[3]").
+
+#include <cmath>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "TextFile.h"
+#include "bgonav/world/Errors.h"
+
+namespace bgonav::detail
+{
+    /** \brief Parses file as YAML; its top level must be a mapping. */
+    inline YAML::Node loadYamlFile(const std::string &file)
+    {
+        const std::string text = readWholeFile(file);
+        YAML::Node root;
+        try
+        {
+            root = YAML::Load(text);
+        }
+        catch (const YAML::Exception &e)
+        {
+            throw InputError(file, "line " + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg);
+        }
+        if (!root.IsMap())
+            throw InputError(file, "", "expected a YAML mapping (key: value lines) at the top level");
+        return root;
+    }
+
+    class YamlFields
+    {
+    public:
+        YamlFields(std::string file, YAML::Node node, std::string prefix = "")
+          : file_(std::move(file)), node_(std::move(node)), prefix_(std::move(prefix))
+        {
+        }
+
+        const std::string &file() const { return file_; }
+        std::string path(const std::string &key) const { return prefix_ + key; }
+        bool has(const std::string &key) const { return bool(node_[key]) && !node_[key].IsNull(); }
+        YAML::Node node(const std::string &key) const { return node_[key]; }
+
+        [[noreturn]] void fail(const std::string &field, const std::string &message) const
+        {
+            throw InputError(file_, field, message);
+        }
+
+        double number(const YAML::Node &n, const std::string &field) const
+        {
+            if (!n.IsScalar())
+                fail(field, "expected a number");
+            double value = 0.0;
+            try
+            {
+                value = n.as<double>();
+            }
+            catch (const YAML::Exception &)
+            {
+                fail(field, "expected a number, got '" + n.Scalar() + "'");
+            }
+            if (!std::isfinite(value))
+                fail(field, "must be a finite number, got '" + n.Scalar() + "'");
+            return value;
+        }
+
+        double requiredNumber(const std::string &key) const
+        {
+            if (!has(key))
+                fail(path(key), "missing (a number is required)");
+            return number(node_[key], path(key));
+        }
+
+        double requiredPositive(const std::string &key) const
+        {
+            const double v = requiredNumber(key);
+            if (!(v > 0.0))
+                fail(path(key), "must be positive, got " + formatNumber(v));
+            return v;
+        }
+
+        double optionalNonNegative(const std::string &key, double fallback) const
+        {
+            if (!has(key))
+                return fallback;
+            const double v = number(node_[key], path(key));
+            if (v < 0.0)
+                fail(path(key), "must not be negative, got " + formatNumber(v));
+            return v;
+        }
+
+        double optionalPositive(const std::string &key, double fallback) const
+        {
+            if (!has(key))
+                return fallback;
+            const double v = number(node_[key], path(key));
+            if (!(v > 0.0))
+                fail(path(key), "must be positive, got " + formatNumber(v));
+            return v;
+        }
+
+        double optionalNumberIn(const std::string &key, double fallback, double lo, double hi) const
+        {
+            if (!has(key))
+                return fallback;
+            const double v = number(node_[key], path(key));
+            if (v < lo || v > hi)
+                fail(path(key), "must lie in [" + formatNumber(lo) + ", " + formatNumber(hi) + "], got " +
+                                    formatNumber(v));
+            return v;
+        }
+
+        /** \brief A list of numbers whose length is one of `sizes`. */
+        std::vector<double> numbers(const YAML::Node &n, const std::string &field,
+                                    std::initializer_list<std::size_t> sizes) const
+        {
+            std::string expected;
+            for (std::size_t s : sizes)
+                expected += (expected.empty() ? "" : " or ") + std::to_string(s);
+            if (!n.IsSequence())
+                fail(field, "expected a list of " + expected + " numbers");
+            bool sizeOk = false;
+            for (std::size_t s : sizes)
+                sizeOk = sizeOk || n.size() == s;
+            if (!sizeOk)
+                fail(field, "expected a list of " + expected + " numbers, got " + std::to_string(n.size()));
+            std::vector<double> values;
+            for (std::size_t i = 0; i < n.size(); ++i)
+                values.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
+            return values;
+        }
+
+        std::vector<double> requiredNumbers(const std::string &key, std::initializer_list<std::size_t> sizes) const
+        {
+            if (!has(key))
+                fail(path(key), "missing (a list of numbers is required)");
+            return numbers(node_[key], path(key), sizes);
+        }
+
+        std::string requiredString(const std::string &key) const
+        {
+            if (!has(key))
+                fail(path(key), "missing (a string is required)");
+            const YAML::Node n = node_[key];
+            if (!n.IsScalar() || n.Scalar().empty())
+                fail(path(key), "expected a non-empty string");
+            return n.Scalar();
+        }
+
+        std::string optionalString(const std::string &key, const std::string &fallback) const
+        {
+            return has(key) ? requiredString(key) : fallback;
+        }
+
+        /** \brief true/false, or 0/1 as map_server writes `negate`. */
+        bool optionalFlag(const std::string &key, bool fallback) const
+        {
+            if (!has(key))
+                return fallback;
+            const YAML::Node n = node_[key];
+            if (n.IsScalar())
+            {
+                const std::string &s = n.Scalar();
+                if (s == "0")
+                    return false;
+                if (s == "1")
+                    return true;
+                bool b = false;
+                if (YAML::convert<bool>::decode(n, b))
+                    return b;
+            }
+            fail(path(key), "expected true/false or 0/1");
+        }
+
+        YamlFields child(const std::string &key) const
+        {
+            const YAML::Node n = node_[key];
+            if (!n.IsMap())
+                fail(path(key), "expected a mapping (key: value pairs)");
+            return YamlFields(file_, n, path(key) + ".");
+        }
+
+    private:
+        std::string file_;
+        YAML::Node node_;
+        std::string prefix_;
+    };
+}  // namespace bgonav::detail
