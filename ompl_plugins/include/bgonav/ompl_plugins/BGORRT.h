@@ -1,0 +1,113 @@
+#pragma once
+
+#include <vector>
+
+#include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/geometric/planners/PlannerIncludes.h>
+
+#include "bgonav/ompl_plugins/BGOSettings.h"
+#include "bgonav/ompl_plugins/GoalAttraction.h"
+#include "bgonav/ompl_plugins/PositionAccess.h"
+
+namespace bgonav
+{
+    /**
+       @anchor gBGORRT
+       @par Short description
+       BGO-RRT: an RRT whose extension step is attracted toward the goal (thesis §3.2.1, NOTES §6), followed by
+       greedy pruning (§3.2.2) and a clamped cubic B-spline (§3.2.3) of the solution. The UAV kinematic
+       constraints of §2.4 (NOTES §9) are enforced on every tree edge.
+
+       @par Details
+       - Extension: P_new = P_near + μ û(P_rand − P_near) + w α û(P_goal − P_near), rescaled to |P_new − P_near| = μ,
+         on the position part of the state (RealVector 2/3, SE2, SE3; orientation interpolated toward the sample).
+         P_goal is the nearest goal state taken so far from `pis_.nextGoal()` (GoalState, GoalStates, any
+         GoalSampleableRegion, GoalLazySamples as samples arrive). With a goal that cannot be sampled the
+         planner logs it and runs plain RRT extension.
+       - Completeness: w comes from an AttractionSchedule (see GoalAttraction.h): it decays by
+         `attraction_decay` on every failed extension and is restored on progress toward the goal, so a trap that
+         must first be left away from the goal degrades the planner to plain RRT until it gets out.
+       - Each new node within μ of a goal state tries an explicit straight connection to it (OMPL's default goal
+         threshold is 2.2e-16, so an attracted step would never land on the goal by chance).
+       - Approximate solutions: yes. If time runs out, the branch closest to the goal is returned as
+         APPROXIMATE_SOLUTION (TIMEOUT when the tree never grew beyond the start).
+       - Kinematic constraints on the returned path: on the pruned polyline every constraint holds; the B-spline
+         samples keep the climb and turn limits (checked per chord) but are exempt from the minimum segment length.
+       - The termination condition is polled in every loop, pruning and smoothing included; when it fires during
+         post-processing the best valid path so far is returned.
+
+       @par External documentation
+       The bgo-nav thesis, "BGO-RRT and BGO-RRT-Connect", sections 3.2–3.3 (shared/thesis).
+    */
+    class BGORRT : public ompl::base::Planner
+    {
+    public:
+        explicit BGORRT(const ompl::base::SpaceInformationPtr &si);
+        ~BGORRT() override;
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+        void setup() override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /** \brief Step μ (0 = auto in setup()). */
+        void setRange(double range) { settings_.setRange(range); }
+        double getRange() const { return settings_.getRange(); }
+        /** \brief Attraction α (0 = equal to the range). */
+        void setAttraction(double alpha) { settings_.setAttraction(alpha); }
+        double getAttraction() const { return settings_.getAttraction(); }
+        void setGoalBias(double bias) { settings_.setGoalBias(bias); }
+        double getGoalBias() const { return settings_.getGoalBias(); }
+        void setAttractionDecay(double decay) { settings_.setAttractionDecay(decay); }
+        double getAttractionDecay() const { return settings_.getAttractionDecay(); }
+        void setPrune(bool prune) { settings_.setPrune(prune); }
+        bool getPrune() const { return settings_.getPrune(); }
+        void setSmooth(bool smooth) { settings_.setSmooth(smooth); }
+        bool getSmooth() const { return settings_.getSmooth(); }
+        void setMaxTurnAngle(double degrees) { settings_.setMaxTurnAngle(degrees); }
+        double getMaxTurnAngle() const { return settings_.getMaxTurnAngle(); }
+        void setMinSegmentLength(double length) { settings_.setMinSegmentLength(length); }
+        double getMinSegmentLength() const { return settings_.getMinSegmentLength(); }
+        void setMaxClimbAngle(double degrees) { settings_.setMaxClimbAngle(degrees); }
+        double getMaxClimbAngle() const { return settings_.getMaxClimbAngle(); }
+
+        /** \brief Number of failed extensions since the last clear() (for measurements). */
+        unsigned long failedExtensions() const { return failedExtensions_; }
+
+    protected:
+        class Motion
+        {
+        public:
+            Motion() = default;
+            explicit Motion(const ompl::base::SpaceInformationPtr &si) : state(si->allocState())
+            {
+            }
+            ompl::base::State *state{nullptr};
+            Motion *parent{nullptr};
+        };
+
+        void freeMemory();
+        double distanceFunction(const Motion *a, const Motion *b) const
+        {
+            return si_->distance(a->state, b->state);
+        }
+        /** \brief The goal state (attraction target) nearest to p, or nullptr. */
+        const ompl::base::State *nearestGoalTarget(const ompl::base::State *p) const;
+        /** \brief Kinematic test of the edge from → to, given the parent of from (or nullptr). */
+        bool edgeAllowed(const Motion *from, const ompl::base::State *to) const;
+        /** \brief Tries a straight edge from motion to the goal target; returns the goal motion or nullptr. */
+        Motion *tryConnectToGoal(Motion *motion, const ompl::base::State *target);
+        void takeGoalTargets(bool force);
+
+        BGOSettings settings_;
+        std::shared_ptr<ompl::NearestNeighbors<Motion *>> nn_;
+        ompl::base::StateSamplerPtr sampler_;
+        std::unique_ptr<PositionAccess> position_;
+        std::vector<ompl::base::State *> goalTargets_;
+        AttractionSchedule schedule_;
+        Motion *lastGoalMotion_{nullptr};
+        unsigned long failedExtensions_{0};
+        bool fallbackReported_{false};
+        ompl::RNG rng_;
+    };
+}  // namespace bgonav

@@ -1,0 +1,139 @@
+#pragma once
+
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/geometric/planners/PlannerIncludes.h>
+
+#include "bgonav/ompl_plugins/BGOSettings.h"
+#include "bgonav/ompl_plugins/GoalAttraction.h"
+#include "bgonav/ompl_plugins/PositionAccess.h"
+
+namespace bgonav
+{
+    /**
+       @anchor gBGORRTConnect
+       @par Short description
+       BGO-RRT-Connect (thesis §4.2, NOTES §6): RRT-Connect whose extension step in each tree is attracted
+       toward the other tree, followed by greedy pruning and a clamped cubic B-spline (as BGORRT).
+
+       @par Details
+       - Trees alternate as in RRT-Connect (the alternation survives repeated solve() calls). The extension step
+         of the active tree is P_new = P_near + μ û(P_rand − P_near) + w α û(P_target − P_near), rescaled to μ;
+         the connect step of the other tree stays the greedy, unattracted RRT-Connect step.
+       - `attraction_target`: "root" (default, NOTES §6): the start tree is attracted to the nearest goal-tree
+         root (a goal state), the goal tree to the nearest start. "nearest": toward the nearest node of the
+         opposite tree (thesis §4.2 wording; one more nearest-neighbour query per extension).
+       - Completeness: one AttractionSchedule per tree (GoalAttraction.h); failed extensions decay w by
+         `attraction_decay`, progress toward the target restores it.
+       - Kinematic constraints are enforced on every edge of both trees and at the junction of the two trees
+         (turn angle); the goal tree checks its edges in path order, so its constraints hold on the path.
+       - Mirrors the RRT-Connect fixes made after OMPL 1.5.2: intermediate states (not used here) cannot be
+         reversed, `startTree_` is a member, the TreeGrowingInfo side is restored after a TRAPPED connect,
+         INVALID_GOAL when no goal state is valid, and no approximate solutions from the goal tree (in fact
+         none at all: specs().approximateSolutions is false).
+       - Goals: any GoalSampleableRegion (GoalState, GoalStates, GoalLazySamples); other goals give
+         UNRECOGNIZED_GOAL_TYPE, as RRTConnect does.
+
+       @par External documentation
+       J. Kuffner and S.M. LaValle, RRT-connect: An efficient approach to single-query path planning, ICRA 2000,
+       and the bgo-nav thesis §4.2.
+    */
+    class BGORRTConnect : public ompl::base::Planner
+    {
+    public:
+        explicit BGORRTConnect(const ompl::base::SpaceInformationPtr &si);
+        ~BGORRTConnect() override;
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+        void setup() override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        void setRange(double range) { settings_.setRange(range); }
+        double getRange() const { return settings_.getRange(); }
+        void setAttraction(double alpha) { settings_.setAttraction(alpha); }
+        double getAttraction() const { return settings_.getAttraction(); }
+        /** \brief Probability of extending toward a goal sample (start tree) or start (goal tree). */
+        void setGoalBias(double bias) { settings_.setGoalBias(bias); }
+        double getGoalBias() const { return settings_.getGoalBias(); }
+        void setAttractionDecay(double decay) { settings_.setAttractionDecay(decay); }
+        double getAttractionDecay() const { return settings_.getAttractionDecay(); }
+        void setPrune(bool prune) { settings_.setPrune(prune); }
+        bool getPrune() const { return settings_.getPrune(); }
+        void setSmooth(bool smooth) { settings_.setSmooth(smooth); }
+        bool getSmooth() const { return settings_.getSmooth(); }
+        void setMaxTurnAngle(double degrees) { settings_.setMaxTurnAngle(degrees); }
+        double getMaxTurnAngle() const { return settings_.getMaxTurnAngle(); }
+        void setMinSegmentLength(double length) { settings_.setMinSegmentLength(length); }
+        double getMinSegmentLength() const { return settings_.getMinSegmentLength(); }
+        void setMaxClimbAngle(double degrees) { settings_.setMaxClimbAngle(degrees); }
+        double getMaxClimbAngle() const { return settings_.getMaxClimbAngle(); }
+        /** \brief "root" or "nearest"; anything else is refused (OMPL_ERROR, old value kept). */
+        void setAttractionTarget(const std::string &mode) { trySetAttractionTarget(mode); }
+        std::string getAttractionTarget() const { return attractToNearest_ ? "nearest" : "root"; }
+
+        unsigned long failedExtensions() const { return failedExtensions_; }
+
+    protected:
+        class Motion
+        {
+        public:
+            Motion() = default;
+            explicit Motion(const ompl::base::SpaceInformationPtr &si) : state(si->allocState())
+            {
+            }
+            const ompl::base::State *root{nullptr};
+            ompl::base::State *state{nullptr};
+            Motion *parent{nullptr};
+        };
+        using TreeData = std::shared_ptr<ompl::NearestNeighbors<Motion *>>;
+
+        struct TreeGrowingInfo
+        {
+            ompl::base::State *xstate;
+            Motion *xmotion;
+            bool start;
+        };
+
+        enum GrowState
+        {
+            TRAPPED,
+            ADVANCED,
+            REACHED
+        };
+
+        bool trySetAttractionTarget(const std::string &mode);
+        void freeMemory();
+        double distanceFunction(const Motion *a, const Motion *b) const
+        {
+            return si_->distance(a->state, b->state);
+        }
+        /** \brief One step of tree toward rmotion; attracted when `attract` (the extension step). */
+        GrowState growTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion, bool attract);
+        /** \brief Kinematic test of the edge between from (a tree node) and to (its new child), in path order. */
+        bool edgeAllowed(const Motion *from, const ompl::base::State *to) const;
+        /** \brief Turn at the junction of the two trees (startMotion and goalMotion hold the same state). */
+        bool junctionAllowed(const Motion *startMotion, const Motion *goalMotion) const;
+        /** \brief Attraction target for an extension from nmotion of the given tree (nullptr: none). */
+        const ompl::base::State *attractionTarget(const Motion *nmotion, bool startSide) const;
+
+        BGOSettings settings_;
+        bool attractToNearest_{false};
+        ompl::base::StateSamplerPtr sampler_;
+        TreeData tStart_;
+        TreeData tGoal_;
+        std::vector<const ompl::base::State *> startRoots_;
+        std::vector<const ompl::base::State *> goalRoots_;
+        AttractionSchedule startSchedule_;
+        AttractionSchedule goalSchedule_;
+        std::unique_ptr<PositionAccess> position_;
+        bool startTree_{true};
+        std::pair<ompl::base::State *, ompl::base::State *> connectionPoint_{nullptr, nullptr};
+        unsigned long failedExtensions_{0};
+        ompl::RNG rng_;
+    };
+}  // namespace bgonav

@@ -1,0 +1,84 @@
+#pragma once
+
+#include <string>
+
+#include <ompl/base/GenericParam.h>
+
+#include "bgonav/ompl_plugins/KinematicConstraints.h"
+
+namespace bgonav
+{
+    /** \brief The parameters BGO-RRT and BGO-RRT-Connect share, with their validation.
+
+        Every setter returns false, logs OMPL_ERROR and keeps the old value for a refused value (NaN,
+        negative, out of range). declare() registers them in a planner's ParamSet so that
+        `params().setParam("range", "2")` works as in MoveIt and ompl::tools::Benchmark; a refused value
+        makes setParam() return false (the setter throws std::invalid_argument, which OMPL's
+        SpecificParam::setValue catches and reports).
+
+        | name | meaning | default |
+        |---|---|---|
+        | range | step μ; 0 = auto (SelfConfig: 20 % of the space extent) | 0 |
+        | attraction | α in the same units as μ; 0 = auto (α = μ, the thesis's setting) | 0 |
+        | goal_bias | probability of sampling the goal instead of a uniform state | 0.05 |
+        | attraction_decay | per-failure decay of α (AttractionSchedule); 1 = never decay | 0.5 |
+        | prune | greedy pruning of the solution | true |
+        | smooth | clamped cubic B-spline of the pruned solution | true |
+        | max_turn_angle | θmax in degrees, (0, 180]; 0 = off | 0 |
+        | min_segment_length | L; 0 = off | 0 |
+        | max_climb_angle | φmax in degrees, (0, 90); 0 = off (3D only) | 0 | */
+    class BGOSettings
+    {
+    public:
+        explicit BGOSettings(std::string owner) : owner_(std::move(owner))
+        {
+        }
+
+        /** \brief Declares all parameters above in params (setters/getters bound to this object). */
+        void declare(ompl::base::ParamSet &params);
+
+        bool setRange(double range);
+        double getRange() const { return range_; }
+        /** \brief The α actually used: attraction, or range when attraction is 0 (auto). */
+        double effectiveAttraction() const { return attraction_ > 0. ? attraction_ : range_; }
+        bool setAttraction(double alpha);
+        double getAttraction() const { return attraction_; }
+        bool setGoalBias(double bias);
+        double getGoalBias() const { return goalBias_; }
+        bool setAttractionDecay(double decay);
+        double getAttractionDecay() const { return attractionDecay_; }
+        void setPrune(bool prune) { prune_ = prune; }
+        bool getPrune() const { return prune_; }
+        void setSmooth(bool smooth) { smooth_ = smooth; }
+        bool getSmooth() const { return smooth_; }
+        bool setMaxTurnAngle(double degrees);
+        double getMaxTurnAngle() const { return maxTurnDeg_; }
+        bool setMinSegmentLength(double length);
+        double getMinSegmentLength() const { return constraints_.minSegmentLength; }
+        bool setMaxClimbAngle(double degrees);
+        double getMaxClimbAngle() const { return maxClimbDeg_; }
+
+        /** \brief The kinematic constraints in radians, as used by the tree and the post-processing. */
+        const KinematicConstraints &constraints() const { return constraints_; }
+
+        /** \brief Mutable so that setup() can write the auto-configured range. */
+        double &rangeRef() { return range_; }
+
+        const std::string &owner() const { return owner_; }
+        void setOwner(const std::string &owner) { owner_ = owner; }
+
+    private:
+        bool refuse(const char *name, double value, const char *expected) const;
+
+        std::string owner_;
+        double range_{0.};
+        double attraction_{0.};
+        double goalBias_{0.05};
+        double attractionDecay_{0.5};
+        bool prune_{true};
+        bool smooth_{true};
+        double maxTurnDeg_{0.};
+        double maxClimbDeg_{0.};
+        KinematicConstraints constraints_;
+    };
+}  // namespace bgonav

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "bgonav/ompl_plugins/KinematicConstraints.h"
+
+namespace bgonav
+{
+    /** \brief Greedy pruning of thesis §3.2.2 / NOTES §7, on any path of a supported space (PositionAccess).
+
+        Deterministic: from the last state, connect to the farthest earlier state (lowest index) whose straight
+        motion passes `si->checkMotion`, make that the current state, repeat until the first state. A shortcut
+        is also refused if it breaks a kinematic constraint: its length and climb, the turn at its end (with the
+        segment already kept after it) and the turn at its start (with the original segment before it), so the
+        original segment is always a feasible fallback and pruning never creates a violation that the input did
+        not have. The result is never longer than the input (triangle inequality; checked).
+
+        Polls ptc before every vertex; when it fires, the part pruned so far is joined to the untouched rest of
+        the input (still valid) and false is returned. Returns true when pruning ran to completion. */
+    bool greedyPrune(ompl::geometric::PathGeometric &path, const KinematicConstraints &constraints = {},
+                     const ompl::base::PlannerTerminationCondition &ptc =
+                         ompl::base::plannerNonTerminatingCondition());
+
+    /** \brief Options of clampedBSplineSmooth(). */
+    struct BSplineOptions
+    {
+        /** \brief Longest chord between consecutive sampled states; 0 = polyline length / 100. */
+        double maxChordLength{0.};
+        /** \brief Upper bound on repair rounds (each raises some control-point multiplicity). */
+        unsigned int maxRepairRounds{64};
+    };
+
+    /** \brief Clamped (open uniform) cubic B-spline of thesis §3.2.3 / NOTES §8 through the path's vertices as
+        control points, evaluated with the Cox–de Boor recursion and sampled densely into states. The curve
+        starts at the first state and ends at the last.
+
+        Validity is guaranteed, not hoped for: every chord between consecutive samples must pass
+        `si->checkMotion`, satisfy the climb-angle limit, and every sampled vertex the turn-angle limit.
+        Where a chord fails, the control points that shape that span get a higher multiplicity (up to 3).
+        A triple control point makes the curve pass through it and the spans next to it lie on the
+        polyline's own segments, so repeated repair converges to the (valid) input polyline locally while
+        staying smooth elsewhere. If it still fails (e.g. a discretising motion validator disagreeing with
+        itself on sub-segments), or ptc fires, the path is left unchanged and false is returned.
+
+        Orientation of SE2/SE3 states is interpolated along the input path; only positions are fitted.
+        The minimum segment length is not applied to the samples (they are dense by design). */
+    bool clampedBSplineSmooth(ompl::geometric::PathGeometric &path, const KinematicConstraints &constraints = {},
+                              const BSplineOptions &options = {},
+                              const ompl::base::PlannerTerminationCondition &ptc =
+                                  ompl::base::plannerNonTerminatingCondition());
+
+    /** \brief Evaluates the clamped B-spline of the given degree over control points at u in [0, 1]
+        (Cox–de Boor). Exposed for tests. */
+    Eigen::Vector3d evaluateClampedBSpline(const std::vector<Eigen::Vector3d> &controlPoints, int degree, double u);
+}  // namespace bgonav

@@ -1,0 +1,302 @@
+#include "bgonav/ompl_plugins/BGORRT.h"
+
+#include <limits>
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/tools/config/SelfConfig.h>
+
+#include "bgonav/ompl_plugins/PathPostProcessing.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    // A continuous goal region can yield unboundedly many samples; a few spread targets are enough for attraction.
+    constexpr std::size_t kMaxGoalTargets = 32;
+}  // namespace
+
+bgonav::BGORRT::BGORRT(const ob::SpaceInformationPtr &si) : ob::Planner(si, "BGORRT"), settings_("BGORRT")
+{
+    specs_.approximateSolutions = true;
+    specs_.directed = true;
+    specs_.recognizedGoal = ob::GOAL_ANY;
+    settings_.declare(params_);
+}
+
+bgonav::BGORRT::~BGORRT()
+{
+    freeMemory();
+}
+
+void bgonav::BGORRT::setup()
+{
+    Planner::setup();
+    ompl::tools::SelfConfig sc(si_, getName());
+    sc.configurePlannerRange(settings_.rangeRef());
+    if (!nn_)
+        nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion *>(this));
+    nn_->setDistanceFunction([this](const Motion *a, const Motion *b) { return distanceFunction(a, b); });
+    if (PositionAccess::supports(*si_->getStateSpace()))
+        position_ = std::make_unique<PositionAccess>(*si_->getStateSpace());
+    else
+    {
+        position_.reset();
+        OMPL_WARN("%s: state space '%s' has no position part BGO-RRT knows; running without attraction, "
+                  "kinematic constraints and smoothing",
+                  getName().c_str(), si_->getStateSpace()->getName().c_str());
+    }
+    settings_.setOwner(getName());
+}
+
+void bgonav::BGORRT::freeMemory()
+{
+    if (nn_)
+    {
+        std::vector<Motion *> motions;
+        nn_->list(motions);
+        for (auto *m : motions)
+        {
+            if (m->state)
+                si_->freeState(m->state);
+            delete m;
+        }
+    }
+    for (auto *s : goalTargets_)
+        si_->freeState(s);
+    goalTargets_.clear();
+}
+
+void bgonav::BGORRT::clear()
+{
+    Planner::clear();
+    sampler_.reset();
+    freeMemory();
+    if (nn_)
+        nn_->clear();
+    lastGoalMotion_ = nullptr;
+    schedule_.reset();
+    failedExtensions_ = 0;
+    fallbackReported_ = false;
+}
+
+const ob::State *bgonav::BGORRT::nearestGoalTarget(const ob::State *p) const
+{
+    const ob::State *best = nullptr;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (const auto *g : goalTargets_)
+    {
+        const double d = si_->distance(p, g);
+        if (d < bestDistance)
+        {
+            bestDistance = d;
+            best = g;
+        }
+    }
+    return best;
+}
+
+bool bgonav::BGORRT::edgeAllowed(const Motion *from, const ob::State *to) const
+{
+    const KinematicConstraints &kc = settings_.constraints();
+    if (!position_ || !kc.any())
+        return true;
+    const Eigen::Vector3d a = position_->get(from->state);
+    const Eigen::Vector3d b = position_->get(to);
+    if (!kc.segmentAllowed(a, b))
+        return false;
+    return !from->parent || kc.turnAllowed(position_->get(from->parent->state), a, b);
+}
+
+bgonav::BGORRT::Motion *bgonav::BGORRT::tryConnectToGoal(Motion *motion, const ob::State *target)
+{
+    if (!edgeAllowed(motion, target) || !si_->checkMotion(motion->state, target))
+        return nullptr;
+    auto *goalMotion = new Motion(si_);
+    si_->copyState(goalMotion->state, target);
+    goalMotion->parent = motion;
+    nn_->add(goalMotion);
+    return pdef_->getGoal()->isSatisfied(goalMotion->state) ? goalMotion : nullptr;
+}
+
+void bgonav::BGORRT::takeGoalTargets(bool force)
+{
+    if (!dynamic_cast<const ob::GoalSampleableRegion *>(pdef_->getGoal().get()))
+        return;
+    if (goalTargets_.size() >= kMaxGoalTargets || !pis_.haveMoreGoalStates())
+        return;
+    if (!force && !goalTargets_.empty() && pis_.getSampledGoalsCount() >= nn_->size() / 2)
+        return;
+    if (const ob::State *g = pis_.nextGoal())
+        goalTargets_.push_back(si_->cloneState(g));
+}
+
+ob::PlannerStatus bgonav::BGORRT::solve(const ob::PlannerTerminationCondition &ptc)
+{
+    checkValidity();
+    ob::Goal *goal = pdef_->getGoal().get();
+    auto *goalSampleable = dynamic_cast<ob::GoalSampleableRegion *>(goal);
+
+    std::vector<Motion *> newRoots;
+    while (const ob::State *st = pis_.nextStart())
+    {
+        auto *motion = new Motion(si_);
+        si_->copyState(motion->state, st);
+        nn_->add(motion);
+        newRoots.push_back(motion);
+    }
+    if (nn_->size() == 0)
+    {
+        OMPL_ERROR("%s: There are no valid initial states!", getName().c_str());
+        return ob::PlannerStatus::INVALID_START;
+    }
+    if (!sampler_)
+        sampler_ = si_->allocStateSampler();
+    if (!goalSampleable && !fallbackReported_)
+    {
+        OMPL_WARN("%s: the goal cannot be sampled, so there is no attraction target; "
+                  "falling back to plain RRT extension",
+                  getName().c_str());
+        fallbackReported_ = true;
+    }
+    schedule_.setDecay(settings_.getAttractionDecay());
+    takeGoalTargets(true);
+    OMPL_INFORM("%s: Starting planning with %u states already in datastructure", getName().c_str(), nn_->size());
+
+    const double mu = settings_.getRange();
+    const double alpha = settings_.effectiveAttraction();
+    const double goalBias = settings_.getGoalBias();
+    Motion *solution = nullptr;
+    Motion *approximation = nullptr;
+    double approximationDistance = std::numeric_limits<double>::infinity();
+
+    for (auto *root : newRoots)
+    {
+        if (goal->isSatisfied(root->state))
+        {
+            solution = root;
+            break;
+        }
+        const ob::State *target = nearestGoalTarget(root->state);
+        if (target && si_->distance(root->state, target) <= mu)
+            if ((solution = tryConnectToGoal(root, target)))
+                break;
+    }
+
+    auto *rmotion = new Motion(si_);
+    ob::State *rstate = rmotion->state;
+    ob::State *xstate = si_->allocState();
+    while (!solution && !ptc)
+    {
+        takeGoalTargets(false);
+        if (goalSampleable && !goalTargets_.empty() && rng_.uniform01() < goalBias && goalSampleable->canSample())
+            goalSampleable->sampleGoal(rstate);
+        else
+            sampler_->sampleUniform(rstate);
+
+        Motion *nmotion = nn_->nearest(rmotion);
+        const ob::State *target = position_ ? nearestGoalTarget(nmotion->state) : nullptr;
+        const double weight = schedule_.weight();
+        const double d = si_->distance(nmotion->state, rstate);
+        ob::State *dstate = rstate;
+        if (d > mu)
+        {
+            si_->getStateSpace()->interpolate(nmotion->state, rstate, mu / d, xstate);
+            dstate = xstate;
+        }
+        bool ok = true;
+        if (target && weight > 0. && alpha > 0.)
+        {
+            Eigen::Vector3d attracted;
+            ok = attractedStep(position_->get(nmotion->state), position_->get(rstate), position_->get(target), mu,
+                               weight * alpha, attracted);
+            if (ok)
+            {
+                if (dstate != xstate)
+                    si_->copyState(xstate, rstate);
+                position_->set(xstate, attracted);
+                dstate = xstate;
+            }
+        }
+        ok = ok && !si_->equalStates(nmotion->state, dstate) && si_->satisfiesBounds(dstate) &&
+             edgeAllowed(nmotion, dstate) && si_->checkMotion(nmotion->state, dstate);
+        if (!ok)
+        {
+            schedule_.onFailure();
+            ++failedExtensions_;
+            continue;
+        }
+
+        auto *motion = new Motion(si_);
+        si_->copyState(motion->state, dstate);
+        motion->parent = nmotion;
+        nn_->add(motion);
+
+        double distance = 0.;
+        if (goal->isSatisfied(motion->state, &distance))
+        {
+            solution = motion;
+            break;
+        }
+        if (distance < approximationDistance)
+        {
+            approximationDistance = distance;
+            approximation = motion;
+        }
+        if (const ob::State *near = nearestGoalTarget(motion->state))
+        {
+            const double toTarget = si_->distance(motion->state, near);
+            schedule_.onNewNode(toTarget);
+            if (toTarget <= mu)
+                solution = tryConnectToGoal(motion, near);
+        }
+    }
+    si_->freeState(xstate);
+    si_->freeState(rmotion->state);
+    delete rmotion;
+
+    bool approximate = false;
+    if (!solution && approximation)
+    {
+        solution = approximation;
+        approximate = true;
+    }
+    if (!solution)
+    {
+        OMPL_INFORM("%s: Created %u states, no solution", getName().c_str(), nn_->size());
+        return ob::PlannerStatus::TIMEOUT;
+    }
+    lastGoalMotion_ = solution;
+
+    std::vector<Motion *> chain;
+    for (Motion *m = solution; m; m = m->parent)
+        chain.push_back(m);
+    auto path = std::make_shared<og::PathGeometric>(si_);
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+        path->append((*it)->state);
+    const KinematicConstraints kc = position_ ? settings_.constraints() : KinematicConstraints{};
+    if (settings_.getPrune())
+        greedyPrune(*path, kc, ptc);
+    if (settings_.getSmooth() && position_ && !ptc)
+        clampedBSplineSmooth(*path, kc, {}, ptc);
+    pdef_->addSolutionPath(path, approximate, approximate ? approximationDistance : 0., getName());
+    OMPL_INFORM("%s: Created %u states", getName().c_str(), nn_->size());
+    return {true, approximate};
+}
+
+void bgonav::BGORRT::getPlannerData(ob::PlannerData &data) const
+{
+    Planner::getPlannerData(data);
+    std::vector<Motion *> motions;
+    if (nn_)
+        nn_->list(motions);
+    if (lastGoalMotion_)
+        data.addGoalVertex(ob::PlannerDataVertex(lastGoalMotion_->state));
+    for (auto *m : motions)
+    {
+        if (!m->parent)
+            data.addStartVertex(ob::PlannerDataVertex(m->state));
+        else
+            data.addEdge(ob::PlannerDataVertex(m->parent->state), ob::PlannerDataVertex(m->state));
+    }
+}

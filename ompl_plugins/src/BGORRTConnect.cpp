@@ -1,0 +1,369 @@
+#include "bgonav/ompl_plugins/BGORRTConnect.h"
+
+#include <limits>
+#include <stdexcept>
+
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/tools/config/SelfConfig.h>
+
+#include "bgonav/ompl_plugins/PathPostProcessing.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+bgonav::BGORRTConnect::BGORRTConnect(const ob::SpaceInformationPtr &si)
+  : ob::Planner(si, "BGORRTConnect"), settings_("BGORRTConnect")
+{
+    specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
+    specs_.directed = true;
+    specs_.approximateSolutions = false;
+    settings_.declare(params_);
+    params_.declareParam<std::string>(
+        "attraction_target",
+        [this](const std::string &mode)
+        {
+            if (!trySetAttractionTarget(mode))
+                throw std::invalid_argument("attraction_target must be 'root' or 'nearest'");
+        },
+        [this] { return getAttractionTarget(); });
+    params_["attraction_target"].setRangeSuggestion("root,nearest");
+}
+
+bgonav::BGORRTConnect::~BGORRTConnect()
+{
+    freeMemory();
+}
+
+bool bgonav::BGORRTConnect::trySetAttractionTarget(const std::string &mode)
+{
+    if (mode == "root")
+        attractToNearest_ = false;
+    else if (mode == "nearest")
+        attractToNearest_ = true;
+    else
+    {
+        OMPL_ERROR("%s: refused attraction_target = '%s' (expected 'root' or 'nearest'); keeping '%s'",
+                   getName().c_str(), mode.c_str(), getAttractionTarget().c_str());
+        return false;
+    }
+    return true;
+}
+
+void bgonav::BGORRTConnect::setup()
+{
+    Planner::setup();
+    ompl::tools::SelfConfig sc(si_, getName());
+    sc.configurePlannerRange(settings_.rangeRef());
+    auto distance = [this](const Motion *a, const Motion *b) { return distanceFunction(a, b); };
+    if (!tStart_)
+        tStart_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion *>(this));
+    if (!tGoal_)
+        tGoal_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion *>(this));
+    tStart_->setDistanceFunction(distance);
+    tGoal_->setDistanceFunction(distance);
+    if (PositionAccess::supports(*si_->getStateSpace()))
+        position_ = std::make_unique<PositionAccess>(*si_->getStateSpace());
+    else
+    {
+        position_.reset();
+        OMPL_WARN("%s: state space '%s' has no position part BGO-RRT-Connect knows; running without attraction, "
+                  "kinematic constraints and smoothing",
+                  getName().c_str(), si_->getStateSpace()->getName().c_str());
+    }
+    settings_.setOwner(getName());
+}
+
+void bgonav::BGORRTConnect::freeMemory()
+{
+    for (TreeData *tree : {&tStart_, &tGoal_})
+    {
+        if (!*tree)
+            continue;
+        std::vector<Motion *> motions;
+        (*tree)->list(motions);
+        for (auto *m : motions)
+        {
+            if (m->state)
+                si_->freeState(m->state);
+            delete m;
+        }
+    }
+}
+
+void bgonav::BGORRTConnect::clear()
+{
+    Planner::clear();
+    sampler_.reset();
+    freeMemory();
+    if (tStart_)
+        tStart_->clear();
+    if (tGoal_)
+        tGoal_->clear();
+    startRoots_.clear();
+    goalRoots_.clear();
+    startSchedule_.reset();
+    goalSchedule_.reset();
+    startTree_ = true;
+    connectionPoint_ = {nullptr, nullptr};
+    failedExtensions_ = 0;
+}
+
+bool bgonav::BGORRTConnect::edgeAllowed(const Motion *from, const ob::State *to) const
+{
+    const KinematicConstraints &kc = settings_.constraints();
+    if (!position_ || !kc.any())
+        return true;
+    const Eigen::Vector3d a = position_->get(from->state);
+    const Eigen::Vector3d b = position_->get(to);
+    // Length and climb are symmetric, and so is the turn angle at `from` under reversal of the path, so the
+    // same test serves the goal tree, whose edges run toward the root in path order.
+    if (!kc.segmentAllowed(a, b))
+        return false;
+    return !from->parent || kc.turnAllowed(position_->get(from->parent->state), a, b);
+}
+
+bool bgonav::BGORRTConnect::junctionAllowed(const Motion *startMotion, const Motion *goalMotion) const
+{
+    const KinematicConstraints &kc = settings_.constraints();
+    if (!position_ || kc.maxTurnAngle <= 0. || !startMotion->parent || !goalMotion->parent)
+        return true;
+    return kc.turnAllowed(position_->get(startMotion->parent->state), position_->get(startMotion->state),
+                          position_->get(goalMotion->parent->state));
+}
+
+const ob::State *bgonav::BGORRTConnect::attractionTarget(const Motion *nmotion, bool startSide) const
+{
+    if (attractToNearest_)
+    {
+        const TreeData &other = startSide ? tGoal_ : tStart_;
+        return other->size() == 0 ? nullptr : other->nearest(const_cast<Motion *>(nmotion))->state;
+    }
+    const std::vector<const ob::State *> &roots = startSide ? goalRoots_ : startRoots_;
+    const ob::State *best = nullptr;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    for (const auto *r : roots)
+    {
+        const double d = si_->distance(nmotion->state, r);
+        if (d < bestDistance)
+        {
+            bestDistance = d;
+            best = r;
+        }
+    }
+    return best;
+}
+
+bgonav::BGORRTConnect::GrowState bgonav::BGORRTConnect::growTree(TreeData &tree, TreeGrowingInfo &tgi,
+                                                                 Motion *rmotion, bool attract)
+{
+    Motion *nmotion = tree->nearest(rmotion);
+    const double mu = settings_.getRange();
+    bool reach = true;
+    ob::State *dstate = rmotion->state;
+    const double d = si_->distance(nmotion->state, rmotion->state);
+    if (d > mu)
+    {
+        si_->getStateSpace()->interpolate(nmotion->state, rmotion->state, mu / d, tgi.xstate);
+        dstate = tgi.xstate;
+        reach = false;
+    }
+    if (attract && position_)
+    {
+        const AttractionSchedule &schedule = tgi.start ? startSchedule_ : goalSchedule_;
+        const double alpha = schedule.weight() * settings_.effectiveAttraction();
+        const ob::State *target = alpha > 0. ? attractionTarget(nmotion, tgi.start) : nullptr;
+        if (target)
+        {
+            Eigen::Vector3d attracted;
+            if (!attractedStep(position_->get(nmotion->state), position_->get(rmotion->state),
+                               position_->get(target), mu, alpha, attracted))
+                return TRAPPED;
+            if (dstate != tgi.xstate)
+                si_->copyState(tgi.xstate, rmotion->state);
+            position_->set(tgi.xstate, attracted);
+            dstate = tgi.xstate;
+            reach = false;
+        }
+    }
+    // No progress is possible (as in constrained spaces): do not add a duplicate state.
+    if (si_->equalStates(nmotion->state, dstate))
+        return TRAPPED;
+    if (!si_->satisfiesBounds(dstate) || !edgeAllowed(nmotion, dstate))
+        return TRAPPED;
+    // Check motions in path order: start tree n -> x, goal tree x -> n.
+    const bool valid = tgi.start ? si_->checkMotion(nmotion->state, dstate)
+                                 : si_->isValid(dstate) && si_->checkMotion(dstate, nmotion->state);
+    if (!valid)
+        return TRAPPED;
+    auto *motion = new Motion(si_);
+    si_->copyState(motion->state, dstate);
+    motion->parent = nmotion;
+    motion->root = nmotion->root;
+    tree->add(motion);
+    tgi.xmotion = motion;
+    return reach ? REACHED : ADVANCED;
+}
+
+ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondition &ptc)
+{
+    checkValidity();
+    auto *goal = dynamic_cast<ob::GoalSampleableRegion *>(pdef_->getGoal().get());
+    if (!goal)
+    {
+        OMPL_ERROR("%s: Unknown type of goal", getName().c_str());
+        return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+    }
+    while (const ob::State *st = pis_.nextStart())
+    {
+        auto *motion = new Motion(si_);
+        si_->copyState(motion->state, st);
+        motion->root = motion->state;
+        tStart_->add(motion);
+        startRoots_.push_back(motion->state);
+    }
+    if (tStart_->size() == 0)
+    {
+        OMPL_ERROR("%s: Motion planning start tree could not be initialized!", getName().c_str());
+        return ob::PlannerStatus::INVALID_START;
+    }
+    if (!goal->couldSample())
+    {
+        OMPL_ERROR("%s: Insufficient states in sampleable goal region", getName().c_str());
+        return ob::PlannerStatus::INVALID_GOAL;
+    }
+    if (!sampler_)
+        sampler_ = si_->allocStateSampler();
+    startSchedule_.setDecay(settings_.getAttractionDecay());
+    goalSchedule_.setDecay(settings_.getAttractionDecay());
+    OMPL_INFORM("%s: Starting planning with %d states already in datastructure", getName().c_str(),
+                static_cast<int>(tStart_->size() + tGoal_->size()));
+
+    TreeGrowingInfo tgi{si_->allocState(), nullptr, true};
+    auto *rmotion = new Motion(si_);
+    ob::State *rstate = rmotion->state;
+    bool solved = false;
+    bool noGoal = false;
+    const double goalBias = settings_.getGoalBias();
+
+    while (!ptc)
+    {
+        TreeData &tree = startTree_ ? tStart_ : tGoal_;
+        tgi.start = startTree_;
+        startTree_ = !startTree_;
+        TreeData &otherTree = startTree_ ? tStart_ : tGoal_;
+
+        if (tGoal_->size() == 0 || pis_.getSampledGoalsCount() < tGoal_->size() / 2)
+        {
+            const ob::State *st = tGoal_->size() == 0 ? pis_.nextGoal(ptc) : pis_.nextGoal();
+            if (st)
+            {
+                auto *motion = new Motion(si_);
+                si_->copyState(motion->state, st);
+                motion->root = motion->state;
+                tGoal_->add(motion);
+                goalRoots_.push_back(motion->state);
+            }
+            if (tGoal_->size() == 0)
+            {
+                OMPL_ERROR("%s: Unable to sample any valid states for goal tree", getName().c_str());
+                noGoal = true;
+                break;
+            }
+        }
+
+        const std::vector<const ob::State *> &otherRoots = tgi.start ? goalRoots_ : startRoots_;
+        if (!otherRoots.empty() && rng_.uniform01() < goalBias)
+            si_->copyState(rstate, otherRoots[rng_.uniformInt(0, static_cast<int>(otherRoots.size()) - 1)]);
+        else
+            sampler_->sampleUniform(rstate);
+
+        AttractionSchedule &schedule = tgi.start ? startSchedule_ : goalSchedule_;
+        const GrowState gs = growTree(tree, tgi, rmotion, true);
+        if (gs == TRAPPED)
+        {
+            schedule.onFailure();
+            ++failedExtensions_;
+            continue;
+        }
+        Motion *addedMotion = tgi.xmotion;
+        if (const ob::State *target = attractionTarget(addedMotion, tgi.start))
+            schedule.onNewNode(si_->distance(addedMotion->state, target));
+
+        // CONNECT: the other tree grows greedily (unattracted) toward the new node.
+        si_->copyState(rstate, addedMotion->state);
+        tgi.start = !tgi.start;
+        GrowState gsc = ADVANCED;
+        while (gsc == ADVANCED && !ptc)
+            gsc = growTree(otherTree, tgi, rmotion, false);
+        // Restore the side even if the connect was TRAPPED (fixed in OMPL after 1.5.2).
+        tgi.start = !tgi.start;
+
+        if (gsc != REACHED)
+            continue;
+        Motion *startMotion = tgi.start ? addedMotion : tgi.xmotion;
+        Motion *goalMotion = tgi.start ? tgi.xmotion : addedMotion;
+        if (!junctionAllowed(startMotion, goalMotion) || !goal->isStartGoalPairValid(startMotion->root, goalMotion->root))
+            continue;
+        // The two motions hold the same state; keep it once.
+        if (startMotion->parent)
+            startMotion = startMotion->parent;
+        else
+            goalMotion = goalMotion->parent;
+        connectionPoint_ = std::make_pair(startMotion->state, goalMotion->state);
+
+        std::vector<Motion *> startChain;
+        for (Motion *m = startMotion; m; m = m->parent)
+            startChain.push_back(m);
+        auto path = std::make_shared<og::PathGeometric>(si_);
+        for (auto it = startChain.rbegin(); it != startChain.rend(); ++it)
+            path->append((*it)->state);
+        for (Motion *m = goalMotion; m; m = m->parent)
+            path->append(m->state);
+
+        const KinematicConstraints kc = position_ ? settings_.constraints() : KinematicConstraints{};
+        if (settings_.getPrune())
+            greedyPrune(*path, kc, ptc);
+        if (settings_.getSmooth() && position_ && !ptc)
+            clampedBSplineSmooth(*path, kc, {}, ptc);
+        pdef_->addSolutionPath(path, false, 0., getName());
+        solved = true;
+        break;
+    }
+
+    si_->freeState(tgi.xstate);
+    si_->freeState(rstate);
+    delete rmotion;
+    OMPL_INFORM("%s: Created %u states (%u start + %u goal)", getName().c_str(), tStart_->size() + tGoal_->size(),
+                tStart_->size(), tGoal_->size());
+    if (solved)
+        return ob::PlannerStatus::EXACT_SOLUTION;
+    return noGoal ? ob::PlannerStatus::INVALID_GOAL : ob::PlannerStatus::TIMEOUT;
+}
+
+void bgonav::BGORRTConnect::getPlannerData(ob::PlannerData &data) const
+{
+    Planner::getPlannerData(data);
+    std::vector<Motion *> motions;
+    if (tStart_)
+        tStart_->list(motions);
+    for (auto *m : motions)
+    {
+        if (!m->parent)
+            data.addStartVertex(ob::PlannerDataVertex(m->state, 1));
+        else
+            data.addEdge(ob::PlannerDataVertex(m->parent->state, 1), ob::PlannerDataVertex(m->state, 1));
+    }
+    motions.clear();
+    if (tGoal_)
+        tGoal_->list(motions);
+    for (auto *m : motions)
+    {
+        if (!m->parent)
+            data.addGoalVertex(ob::PlannerDataVertex(m->state, 2));
+        else
+            // Goal-tree edges point toward the goal, i.e. in path order.
+            data.addEdge(ob::PlannerDataVertex(m->state, 2), ob::PlannerDataVertex(m->parent->state, 2));
+    }
+    if (connectionPoint_.first && connectionPoint_.second)
+        data.addEdge(data.vertexIndex(connectionPoint_.first), data.vertexIndex(connectionPoint_.second));
+}
