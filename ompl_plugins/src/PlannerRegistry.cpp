@@ -8,8 +8,12 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
+#include "bgonav/ompl_plugins/APFRRT.h"
+#include "bgonav/ompl_plugins/AntColony.h"
 #include "bgonav/ompl_plugins/BGORRT.h"
 #include "bgonav/ompl_plugins/BGORRTConnect.h"
+#include "bgonav/ompl_plugins/GridAStar.h"
+#include "bgonav/ompl_plugins/GridDijkstra.h"
 #include "bgonav/world/Errors.h"
 
 namespace ob = ompl::base;
@@ -35,6 +39,10 @@ const std::vector<bgonav::PlannerEntry> &bgonav::plannerTable()
         {"rrt-star", "OMPL RRT*", make<og::RRTstar>()},
         {"prm", "OMPL PRM", make<og::PRM>()},
         {"bit-star", "OMPL BIT*", make<og::BITstar>()},
+        {"astar", "Lattice A* (8/26-connected, no corner cutting; resolution param)", make<GridAStar>()},
+        {"dijkstra", "Lattice Dijkstra (same lattice as astar)", make<GridDijkstra>()},
+        {"aco", "Ant colony optimisation (Ant System) on the astar lattice", make<AntColony>()},
+        {"apf-rrt", "APF-RRT: RRT steered by the artificial potential field (thesis ref. [57])", make<APFRRT>()},
     };
     return table;
 }
