@@ -54,6 +54,7 @@ namespace bgonav::dwa
                 add("r2", Kind::NonNegative, &Config::r2);
                 add("reach_radius", Kind::Positive, &Config::reach_radius);
                 add("goal_tolerance", Kind::Positive, &Config::goal_tolerance);
+                add("pass_radius", Kind::NonNegative, &Config::pass_radius);
                 add("keypoint_safety", Kind::NonNegative, &Config::keypoint_safety);
                 add("keypoint_angle_tolerance", Kind::NonNegative, &Config::keypoint_angle_tolerance);
                 add("keypoint_check_step", Kind::Positive, &Config::keypoint_check_step);
@@ -132,10 +133,12 @@ namespace bgonav::dwa
             (name == "v_samples" ? config.v_samples : config.w_samples) = static_cast<int>(value);
             return;
         }
-        if (name == "danger_ranges" || name == "replan_advance")
+        if (name == "danger_ranges" || name == "replan_advance" || name == "goal_approach")
         {
             checkValue("", name, Kind::Flag, value);
-            (name == "danger_ranges" ? config.danger_ranges : config.replan_advance) = value != 0.0;
+            (name == "danger_ranges" ? config.danger_ranges
+                                     : name == "replan_advance" ? config.replan_advance : config.goal_approach) =
+                value != 0.0;
             return;
         }
         if (name == "window")
@@ -177,6 +180,18 @@ namespace bgonav::dwa
                 throw InputError("", name, "expected minmax or sum, got '" + value + "'");
             return;
         }
+        if (name == "angular_change_reference")
+        {
+            if (value == "start")
+                config.angular_change_reference = AngularReference::Start;
+            else if (value == "path")
+                config.angular_change_reference = AngularReference::Path;
+            else if (value == "line_of_sight")
+                config.angular_change_reference = AngularReference::LineOfSight;
+            else
+                throw InputError("", name, "expected start, path or line_of_sight, got '" + value + "'");
+            return;
+        }
         if (name == "method")
         {
             if (value == "dwa")
@@ -205,6 +220,7 @@ namespace bgonav::dwa
         if (used == 0 || used != value.size())
         {
             if (name != "v_samples" && name != "w_samples" && name != "danger_ranges" && name != "replan_advance" &&
+                name != "goal_approach" &&
                 fields().count(name) == 0)
                 throw InputError("", name, "unknown local planner parameter");
             throw InputError("", name, "expected a number, got '" + value + "'");
@@ -214,8 +230,9 @@ namespace bgonav::dwa
 
     std::vector<std::string> parameterNames()
     {
-        std::vector<std::string> names{"window", "normalization", "method", "v_samples", "w_samples",
-                                       "danger_ranges", "replan_advance"};
+        std::vector<std::string> names{"window", "normalization", "angular_change_reference", "method",
+                                       "v_samples", "w_samples", "danger_ranges", "replan_advance",
+                                       "goal_approach"};
         for (const auto &[name, field] : fields())
             names.push_back(name);
         return names;

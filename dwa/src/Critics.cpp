@@ -30,7 +30,12 @@ namespace bgonav::dwa
 
     double AngularChangeCritic::scoreTrajectory(const Trajectory &trajectory) const
     {
-        const double turn = std::min(M_PI, std::abs(trajectory.poses.back().heading - trajectory.poses.front().heading));
+        const double end = trajectory.poses.back().heading;
+        const double turn = reference_ == AngularReference::Start
+                                ? std::min(M_PI, std::abs(end - trajectory.poses.front().heading))
+                                : std::abs(wrapAngle(end - (reference_ == AngularReference::Path
+                                                                ? context_.pathHeading
+                                                                : context_.lineOfSightHeading)));
         return (M_PI - turn) / M_PI;
     }
 

@@ -18,7 +18,8 @@ namespace bgonav::dwa
         if (config_.heading_weight > 0.0)
             critics_.push_back(std::make_unique<HeadingCritic>(config_.heading_weight));
         if (config_.angular_change_weight > 0.0)
-            critics_.push_back(std::make_unique<AngularChangeCritic>(config_.angular_change_weight));
+            critics_.push_back(std::make_unique<AngularChangeCritic>(config_.angular_change_weight,
+                                                                     config_.angular_change_reference));
         if (config_.clearance_weight > 0.0)
             critics_.push_back(std::make_unique<ClearanceCritic>(config_.clearance_weight,
                                                                  config_.effectiveClearanceCap()));
@@ -73,12 +74,24 @@ namespace bgonav::dwa
         CriticContext context;
         context.state = state;
         context.subGoal = tracker_.current();
+        const Eigen::Vector2d legStart =
+            tracker_.index() > 0 ? tracker_.keyPoints()[tracker_.index() - 1] : tracker_.keyPoints().front();
+        const Eigen::Vector2d leg = context.subGoal - ((context.subGoal - legStart).norm() > 1e-9 ? legStart : position);
+        context.pathHeading = leg.squaredNorm() > 0.0 ? std::atan2(leg.y(), leg.x()) : state.heading;
+        const Eigen::Vector2d sight = context.subGoal - position;
+        context.lineOfSightHeading = sight.squaredNorm() > 0.0 ? std::atan2(sight.y(), sight.x()) : state.heading;
         for (auto &critic : critics_)
             critic->prepare(context);
 
         const double v0 = std::clamp(state.v, 0.0, config_.max_speed);
         const double w0 = std::clamp(state.w, -config_.max_yaw_rate, config_.max_yaw_rate);
-        const VelocityWindow window = governor_.limitWindow(computeWindow(config_, v0, w0), danger.zone, v0);
+        VelocityWindow window = governor_.limitWindow(computeWindow(config_, v0, w0), danger.zone, v0);
+        if (config_.goal_approach)
+        {
+            const double toGoal = (tracker_.keyPoints().back() - position).norm();
+            const double stoppable = std::sqrt(2.0 * config_.max_accel * toGoal);
+            window.vMax = std::min(window.vMax, std::max(window.vMin, stoppable));
+        }
 
         const int nv = window.vMax > window.vMin ? config_.v_samples : 1;
         const int nw = window.wMax > window.wMin ? config_.w_samples : 1;

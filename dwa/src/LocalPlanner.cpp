@@ -10,7 +10,7 @@
 namespace bgonav::dwa
 {
     LocalPlanner::LocalPlanner(const Config &config, const ClearanceSource &statics)
-      : config_((validate(config), config)), statics_(statics), tracker_(config.reach_radius, config.goal_tolerance)
+      : config_((validate(config), config)), statics_(statics), tracker_(config.reach_radius, config.goal_tolerance, config.pass_radius)
     {
     }
 

@@ -10,8 +10,17 @@ namespace bgonav::dwa
 
     void SubGoalTracker::update(const Eigen::Vector2d &position)
     {
-        while (!atLast() && (key_points_[index_] - position).norm() <= reach_radius_)
+        while (!atLast())
+        {
+            const Eigen::Vector2d &k = key_points_[index_];
+            const double d = (k - position).norm();
+            bool passed = false;
+            if (pass_radius_ > 0.0 && index_ > 0 && d <= pass_radius_)
+                passed = (position - k).dot(k - key_points_[index_ - 1]) >= 0.0;
+            if (d > reach_radius_ && !passed)
+                break;
             ++index_;
+        }
     }
 
     bool SubGoalTracker::advance()

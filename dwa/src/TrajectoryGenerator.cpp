@@ -28,6 +28,8 @@ namespace bgonav::dwa
         const double dv = config_.max_accel * h;
         const double dw = config_.max_yaw_accel * h;
         const double radius = config_.radius;
+        targetV = std::clamp(targetV, 0.0, config_.max_speed);
+        targetW = std::clamp(targetW, -config_.max_yaw_rate, config_.max_yaw_rate);
 
         trajectory.v = targetV;
         trajectory.w = targetW;

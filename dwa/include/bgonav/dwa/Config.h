@@ -21,6 +21,20 @@ namespace bgonav::dwa
         Sum      ///< s / sum(s), the MATLAB-DWA lineage
     };
 
+    /** \brief What the angular-change term Ang measures the end heading against.
+        Start: the rollout's start heading (NOTES 3 literally: penalises any turn within the horizon).
+        Path: the bearing of the current global-path leg (previous key point -> sub-goal).
+        LineOfSight: the bearing from the UAV's current position to the sub-goal.
+        With the thesis weights (a4 = 0.15 > a1 = 0.05) Start outweighs Heading for every turn, so the UAV
+        never turns toward an off-axis sub-goal; Path pulls it away again once it has passed a sub-goal it
+        missed; LineOfSight is therefore the ea-dwa default (see the report / README deviation). */
+    enum class AngularReference
+    {
+        Start,
+        Path,
+        LineOfSight
+    };
+
     enum class Method
     {
         Dwa,  ///< sampling controller (DWA and EA-DWA presets)
@@ -57,6 +71,11 @@ namespace bgonav::dwa
         double angular_change_weight{0.15};
         double clearance_cap{0.0};  ///< m; 0 means r1
         Normalization normalization{Normalization::MinMax};
+        AngularReference angular_change_reference{AngularReference::LineOfSight};
+        /** \brief Cap the window's v at sqrt(2 max_accel d) with d the distance to the last key point
+            (the thesis's safe-velocity set V_s applied to the goal), so the UAV can stop there instead of
+            orbiting it at full speed (like base_local_planner's dist_to_goal / sim_time cap). */
+        bool goal_approach{true};
 
         // Dual danger ranges (thesis 4.3.2)
         bool danger_ranges{true};
@@ -68,6 +87,9 @@ namespace bgonav::dwa
 
         // Sub-goals
         double reach_radius{1.0};    ///< m, switch to the next key point within this distance
+        /** \brief m: also switch once the UAV has crossed the line through the key point perpendicular
+            to its leg, when within this distance of it (a missed sub-goal is not chased); 0 disables. */
+        double pass_radius{2.0};
         double goal_tolerance{0.5};  ///< m, the last key point counts as reached within this distance
 
         // Key-point extraction (thesis 4.4)
@@ -97,7 +119,7 @@ namespace bgonav::dwa
     void setParameter(Config &config, const std::string &name, double value);
 
     /** \brief Sets an enum field by name: `window` (period|horizon), `normalization` (minmax|sum),
-        `method` (dwa|apf). Numeric fields are also accepted as text. Throws InputError. */
+        `angular_change_reference` (start|path|line_of_sight), `method` (dwa|apf). Numeric fields are also accepted as text. Throws InputError. */
     void setParameter(Config &config, const std::string &name, const std::string &value);
 
     /** \brief Sets several parameters (text values, as read from YAML) in any order, then validates the

@@ -16,6 +16,8 @@ namespace bgonav::dwa
     {
         UavState state;
         Eigen::Vector2d subGoal{Eigen::Vector2d::Zero()};
+        double pathHeading{0.0};         ///< bearing of the current global-path leg (previous key point -> sub-goal)
+        double lineOfSightHeading{0.0};  ///< bearing from the UAV's position to the sub-goal
     };
 
     /** \brief A scoring term in the style of Nav2 DWB: a name, a scale (the thesis weight) and a raw
@@ -73,12 +75,18 @@ namespace bgonav::dwa
         double max_speed_;
     };
 
-    /** \brief Ang = (pi - |theta_end - theta_start|) / pi over the rollout (turn clamped at pi). */
+    /** \brief Ang = (pi - |theta_end - theta_ref|) / pi. Reference Start: theta_ref is the rollout's start
+        heading and the accumulated turn is clamped at pi (NOTES 3). Reference Path / LineOfSight: theta_ref
+        is the context's pathHeading / lineOfSightHeading and the difference is wrapped. */
     class AngularChangeCritic : public TrajectoryCritic
     {
     public:
-        explicit AngularChangeCritic(double scale) : TrajectoryCritic("Ang", scale) {}
+        explicit AngularChangeCritic(double scale, AngularReference reference = AngularReference::Start)
+          : TrajectoryCritic("Ang", scale), reference_(reference) {}
         double scoreTrajectory(const Trajectory &trajectory) const override;
+
+    private:
+        AngularReference reference_;
     };
 
     /** \brief Maps raw scores to [0, 1] over the candidates (see Normalization). Empty in, empty out. */

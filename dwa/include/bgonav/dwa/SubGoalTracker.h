@@ -11,13 +11,14 @@ namespace bgonav::dwa
     class SubGoalTracker
     {
     public:
-        SubGoalTracker(double reachRadius = 1.0, double goalTolerance = 0.5)
-          : reach_radius_(reachRadius), goal_tolerance_(goalTolerance) {}
+        SubGoalTracker(double reachRadius = 1.0, double goalTolerance = 0.5, double passRadius = 0.0)
+          : reach_radius_(reachRadius), goal_tolerance_(goalTolerance), pass_radius_(passRadius) {}
 
         void setKeyPoints(std::vector<Eigen::Vector2d> keyPoints);
         void reset() { index_ = 0; }
 
-        /** \brief Advances past every key point (except the last) within reach of position. */
+        /** \brief Advances past every key point (except the last) within reach of position, or passed:
+            within passRadius and beyond the line through it perpendicular to its incoming leg. */
         void update(const Eigen::Vector2d &position);
         /** \brief Skips to the next key point; false when already at the last. */
         bool advance();
@@ -36,5 +37,6 @@ namespace bgonav::dwa
         std::size_t index_{0};
         double reach_radius_;
         double goal_tolerance_;
+        double pass_radius_;
     };
 }  // namespace bgonav::dwa

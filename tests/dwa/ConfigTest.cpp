@@ -1,0 +1,159 @@
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "TestWorlds.h"
+#include "bgonav/dwa/Config.h"
+#include "bgonav/dwa/DwaController.h"
+#include "bgonav/world/Errors.h"
+
+using namespace bgonav::dwa;
+
+TEST(Config, EaDwaPresetHasTheThesisValues)
+{
+    const Config c = makePreset("ea-dwa");
+    EXPECT_EQ(c.method, Method::Dwa);
+    EXPECT_EQ(c.window, WindowKind::Horizon);
+    EXPECT_DOUBLE_EQ(c.heading_weight, 0.05);
+    EXPECT_DOUBLE_EQ(c.clearance_weight, 0.05);
+    EXPECT_DOUBLE_EQ(c.velocity_weight, 0.35);
+    EXPECT_DOUBLE_EQ(c.angular_change_weight, 0.15);
+    EXPECT_TRUE(c.danger_ranges);
+    EXPECT_DOUBLE_EQ(c.r1, 3.0);
+    EXPECT_DOUBLE_EQ(c.r2, 2.0);
+    EXPECT_DOUBLE_EQ(c.max_speed, 2.0);
+    EXPECT_NEAR(c.max_yaw_rate, M_PI / 9, 1e-15);
+    EXPECT_DOUBLE_EQ(c.max_accel, 0.2);
+    EXPECT_NEAR(c.max_yaw_accel, 5 * M_PI / 18, 1e-15);
+    EXPECT_GE(c.v_samples * c.w_samples, 400);
+}
+
+TEST(Config, DwaPresetIsTheClassicForm)
+{
+    const Config c = makePreset("dwa");
+    EXPECT_EQ(c.window, WindowKind::Period);
+    EXPECT_DOUBLE_EQ(c.angular_change_weight, 0.0);
+    EXPECT_FALSE(c.danger_ranges);
+    EXPECT_DOUBLE_EQ(c.heading_weight, 0.05);
+    EXPECT_DOUBLE_EQ(c.velocity_weight, 0.35);
+    EXPECT_EQ(makePreset("apf").method, Method::Apf);
+}
+
+TEST(Config, UnknownPresetNamesTheLocalField)
+{
+    try
+    {
+        makePreset("teb");
+        FAIL() << "no throw";
+    }
+    catch (const bgonav::InputError &e)
+    {
+        EXPECT_EQ(e.field(), "local");
+        EXPECT_NE(std::string(e.what()).find("teb"), std::string::npos);
+    }
+}
+
+TEST(Config, SetParameterChangesTheNamedField)
+{
+    Config c = makePreset("ea-dwa");
+    setParameter(c, "max_speed", 6.0);
+    setParameter(c, "a1", 0.2);
+    setParameter(c, "angular_change_weight", 0.0);
+    setParameter(c, "danger_ranges", 0.0);
+    setParameter(c, "r1", 5.0);
+    setParameter(c, "v_samples", 7.0);
+    setParameter(c, "window", std::string("period"));
+    setParameter(c, "normalization", std::string("sum"));
+    setParameter(c, "horizon", std::string("2.5"));
+    setParameter(c, "replan_advance", std::string("false"));
+    EXPECT_DOUBLE_EQ(c.max_speed, 6.0);
+    EXPECT_DOUBLE_EQ(c.heading_weight, 0.2);
+    EXPECT_DOUBLE_EQ(c.angular_change_weight, 0.0);
+    EXPECT_FALSE(c.danger_ranges);
+    EXPECT_DOUBLE_EQ(c.r1, 5.0);
+    EXPECT_EQ(c.v_samples, 7);
+    EXPECT_EQ(c.window, WindowKind::Period);
+    EXPECT_EQ(c.normalization, Normalization::Sum);
+    EXPECT_DOUBLE_EQ(c.horizon, 2.5);
+    EXPECT_FALSE(c.replan_advance);
+    // Every advertised name is accepted.
+    for (const std::string &name : parameterNames())
+    {
+        Config probe = makePreset("ea-dwa");
+        if (name == "window" || name == "normalization" || name == "method" || name == "angular_change_reference")
+            continue;
+        EXPECT_NO_THROW(setParameter(probe, name, name == "r1" ? 2.5 : 1.0)) << name;
+    }
+}
+
+TEST(Config, SetParameterRejectsBadValuesNamingTheField)
+{
+    auto fieldOf = [](auto &&call) {
+        try
+        {
+            call();
+        }
+        catch (const bgonav::InputError &e)
+        {
+            return e.field();
+        }
+        return std::string("<no throw>");
+    };
+    Config c = makePreset("ea-dwa");
+    EXPECT_EQ(fieldOf([&] { setParameter(c, "max_sped", 1.0); }), "max_sped");
+    EXPECT_EQ(fieldOf([&] { setParameter(c, "max_speed", std::nan("")); }), "max_speed");
+    EXPECT_EQ(fieldOf([&] { setParameter(c, "max_speed", std::numeric_limits<double>::infinity()); }), "max_speed");
+    EXPECT_EQ(fieldOf([&] { setParameter(c, "max_accel", -0.1); }), "max_accel");
+    EXPECT_EQ(fieldOf([&] { setParameter(c, "dt", 0.0); }), "dt");
+    EXPECT_EQ(fieldOf([&] { setParameter(c, "v_samples", 0.0); }), "v_samples");
+    EXPECT_EQ(fieldOf([&] { setParameter(c, "w_samples", 2.5); }), "w_samples");
+    EXPECT_EQ(fieldOf([&] { setParameter(c, "r2", 3.0); }), "r2");  // r1 = 3
+    EXPECT_EQ(fieldOf([&] { setParameter(c, "r1", 1.5); }), "r1");  // r2 = 2
+    EXPECT_EQ(fieldOf([&] { setParameter(c, "window", std::string("sideways")); }), "window");
+    EXPECT_EQ(fieldOf([&] { setParameter(c, "heading_weight", std::string("abc")); }), "heading_weight");
+    EXPECT_EQ(fieldOf([&] { setParameter(c, "danger_ranges", 2.0); }), "danger_ranges");
+    // Nothing was changed by the failed calls.
+    EXPECT_DOUBLE_EQ(c.max_speed, 2.0);
+    EXPECT_DOUBLE_EQ(c.r1, 3.0);
+    EXPECT_DOUBLE_EQ(c.r2, 2.0);
+}
+
+TEST(Config, ApplyParametersIsOrderIndependentAndValidatesTheResult)
+{
+    Config c = makePreset("ea-dwa");
+    applyParameters(c, {{"r1", "1.5"}, {"r2", "1.0"}}, "scenario.yaml");
+    EXPECT_DOUBLE_EQ(c.r1, 1.5);
+    EXPECT_DOUBLE_EQ(c.r2, 1.0);
+    try
+    {
+        applyParameters(c, {{"r2", "4.0"}}, "scenario.yaml");
+        FAIL() << "no throw";
+    }
+    catch (const bgonav::InputError &e)
+    {
+        EXPECT_EQ(e.file(), "scenario.yaml");
+        EXPECT_EQ(e.field(), "r2");
+    }
+    EXPECT_DOUBLE_EQ(c.r2, 1.0);  // unchanged after a failure
+    EXPECT_THROW(applyParameters(c, {{"sub_step", "5"}}), bgonav::InputError);  // > horizon
+}
+
+TEST(Config, SampleCountsTakeEffectInTheController)
+{
+    Config c = makePreset("dwa");
+    setParameter(c, "v_samples", 3.0);
+    setParameter(c, "w_samples", 5.0);  // symmetric odd: w = 0 is sampled exactly
+    test::BoxClearance free;
+    DwaController controller(c, free);
+    controller.setKeyPoints({{0, 0}, {10, 0}});
+    EXPECT_EQ(controller.step(UavState{0, 0, 0, 1.0, 0.0}, {}).candidates, 15u);
+    setParameter(c, "w_samples", 4.0);  // even: an exact w = 0 is added per v
+    DwaController even(c, free);
+    even.setKeyPoints({{0, 0}, {10, 0}});
+    EXPECT_EQ(even.step(UavState{0, 0, 0, 1.0, 0.0}, {}).candidates, 15u);
+    setParameter(c, "w_samples", 6.0);
+    DwaController six(c, free);
+    six.setKeyPoints({{0, 0}, {10, 0}});
+    EXPECT_EQ(six.step(UavState{0, 0, 0, 1.0, 0.0}, {}).candidates, 21u);
+}

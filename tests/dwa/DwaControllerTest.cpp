@@ -1,0 +1,228 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "TestWorlds.h"
+#include "bgonav/dwa/DwaController.h"
+
+using namespace bgonav::dwa;
+using bgonav::dwa::test::BoxClearance;
+
+namespace
+{
+    void expectCommandWithinLimits(const Config &c, const UavState &s, const ControlOutput &out)
+    {
+        EXPECT_GE(out.v, 0.0);
+        EXPECT_LE(out.v, c.max_speed + 1e-12);
+        EXPECT_LE(std::abs(out.w), c.max_yaw_rate + 1e-12);
+        EXPECT_LE(std::abs(out.v - s.v), std::max(c.max_accel, c.effectiveBrakeDecel()) * c.dt + 1e-12);
+        EXPECT_LE(std::abs(out.w - s.w), c.max_yaw_accel * c.dt + 1e-12);
+    }
+}  // namespace
+
+TEST(DwaController, TurnsTowardsASubGoalOnTheLeft)
+{
+    const Config c = makePreset("dwa");
+    BoxClearance free;
+    DwaController controller(c, free);
+    controller.setKeyPoints({{0, 0}, {0, 10}});
+    const UavState s{0, 0, 0, 1.0, 0.0};
+    const ControlOutput out = controller.step(s, {});
+    EXPECT_GT(out.w, 0.0);
+    EXPECT_EQ(out.subGoalIndex, 1u);  // the first key point (the start) is within reach
+    EXPECT_EQ(out.admissible, out.candidates);
+    expectCommandWithinLimits(c, s, out);
+}
+
+TEST(DwaController, DiscardsRolloutsThatHitAMoverOnACollisionCourse)
+{
+    Config c = makePreset("ea-dwa");
+    setParameter(c, "danger_ranges", 0.0);  // only the rollout check protects
+    BoxClearance free;
+    DwaController controller(c, free);
+    controller.setKeyPoints({{0, 0}, {20, 0}});
+    const UavState s{0, 0, 0, 1.0, 0.0};
+    const PerceivedObstacle mover{{6.0, 0.0}, {0.5, 0.5}, {-1.0, 0.0}};
+    const ControlOutput out = controller.step(s, {mover});
+    EXPECT_LT(out.admissible, out.candidates);
+    EXPECT_GT(out.admissible, 0u);
+    ASSERT_FALSE(out.chosen.poses.empty());
+    for (std::size_t k = 1; k < out.chosen.poses.size(); ++k)
+        EXPECT_GT(test::discToMoverBox(out.chosen.poses[k].x, out.chosen.poses[k].y, c.radius, mover,
+                                       k * out.chosen.timeStep),
+                  0.0)
+            << "pose " << k;
+}
+
+TEST(DwaController, BrakesWhenNoRolloutIsAdmissible)
+{
+    Config c = makePreset("dwa");
+    BoxClearance wall({{1.0, -5.0, 1.5, 5.0}});  // 0.5 m ahead of the disc, at 2 m/s
+    DwaController controller(c, wall);
+    controller.setKeyPoints({{0, 0}, {10, 0}});
+    const UavState s{0, 0, 0, 2.0, 0.0};
+    const ControlOutput out = controller.step(s, {});
+    EXPECT_EQ(out.admissible, 0u);
+    EXPECT_TRUE(out.noAdmissible);
+    EXPECT_NEAR(out.v, 2.0 - c.max_accel * c.dt, 1e-12);
+}
+
+TEST(DwaController, ControllableZoneCapsTheWindowAtHalfTheSpeed)
+{
+    const Config c = makePreset("ea-dwa");
+    BoxClearance free;
+    DwaController controller(c, free);
+    controller.setKeyPoints({{0, 0}, {20, 0}});
+    const UavState s{0, 0, 0, 1.0, 0.0};  // horizon window v in [0.4, 1.6]
+    // Mover abeam at surface distance 2.5 (between r2 = 2 and r1 = 3), moving away.
+    const PerceivedObstacle mover{{0.0, 3.5}, {0.5, 0.5}, {0.0, 1.0}};
+    const ControlOutput out = controller.step(s, {mover});
+    EXPECT_EQ(out.zone, DangerZone::Controllable);
+    EXPECT_NEAR(out.nearestMoverDistance, 2.5, 1e-12);
+    EXPECT_DOUBLE_EQ(out.window.vMax, 0.5);
+    EXPECT_DOUBLE_EQ(out.window.vMin, 0.4);
+    EXPECT_LE(out.targetV, 0.5 + 1e-12);
+    EXPECT_LT(out.v, s.v);
+    expectCommandWithinLimits(c, s, out);
+}
+
+TEST(DwaController, ExtremeZoneStopsAndRetargetsTheNextKeyPoint)
+{
+    const Config c = makePreset("ea-dwa");
+    BoxClearance free;
+    DwaController controller(c, free);
+    controller.setKeyPoints({{0, 0}, {6, 0}, {6, 6}, {12, 6}});
+    const UavState s{0, 0, 0, 1.0, 0.0};
+    const PerceivedObstacle mover{{3.0, 0.0}, {0.5, 0.5}, {-0.5, 0.0}};  // d = 1.5 <= r2
+    ControlOutput out = controller.step(s, {mover});
+    EXPECT_EQ(out.zone, DangerZone::Extreme);
+    EXPECT_TRUE(out.stopped);
+    EXPECT_TRUE(out.replanned);
+    EXPECT_EQ(out.subGoalIndex, 2u);
+    EXPECT_DOUBLE_EQ(out.v, 1.0 - c.max_accel * c.dt);
+    EXPECT_DOUBLE_EQ(out.window.vMax, 0.0);
+    // Still in the zone next step: no second skip.
+    out = controller.step(UavState{0.1, 0, 0, out.v, out.w}, {mover});
+    EXPECT_TRUE(out.stopped);
+    EXPECT_FALSE(out.replanned);
+    EXPECT_EQ(out.subGoalIndex, 2u);
+}
+
+TEST(DwaController, ReplanKeepsTheSubGoalWhenTheWayToTheNextIsBlocked)
+{
+    const Config c = makePreset("ea-dwa");
+    BoxClearance world({{2.0, 2.0, 4.0, 4.0}});  // between the UAV and (6, 6)
+    DwaController controller(c, world);
+    controller.setKeyPoints({{0, 0}, {6, 0}, {6, 6}});
+    const PerceivedObstacle mover{{3.0, -0.2}, {0.5, 0.5}, {0.0, 0.0}};
+    const ControlOutput out = controller.step(UavState{0, 0, 0, 1.0, 0.0}, {mover});
+    EXPECT_TRUE(out.stopped);
+    EXPECT_FALSE(out.replanned);
+    EXPECT_EQ(out.subGoalIndex, 1u);
+}
+
+TEST(DwaController, SameInputsGiveTheSameOutput)
+{
+    const Config c = makePreset("ea-dwa");
+    BoxClearance world({{3.0, -1.0, 4.0, 0.5}});
+    DwaController a(c, world), b(c, world);
+    a.setKeyPoints({{0, 0}, {8, 1}});
+    b.setKeyPoints({{0, 0}, {8, 1}});
+    const std::vector<PerceivedObstacle> movers{{{5.0, 4.0}, {0.5, 0.5}, {0.0, -1.0}}};
+    for (int i = 0; i < 3; ++i)
+    {
+        const UavState s{0.1 * i, 0.0, 0.05 * i, 0.8, 0.01};
+        const ControlOutput oa = a.step(s, movers), ob = b.step(s, movers);
+        EXPECT_EQ(oa.v, ob.v);
+        EXPECT_EQ(oa.w, ob.w);
+        EXPECT_EQ(oa.score, ob.score);
+        ASSERT_EQ(oa.chosen.poses.size(), ob.chosen.poses.size());
+        EXPECT_EQ(oa.chosen.poses.back().x, ob.chosen.poses.back().x);
+    }
+}
+
+TEST(DwaController, ClassicDwaReachesTheGoalAroundAWallWithoutCollision)
+{
+    const Config c = makePreset("dwa");
+    BoxClearance world({{4.0, -3.0, 5.0, 1.0}});
+    DwaController controller(c, world);
+    controller.setKeyPoints({{0, 0}, {3, 3}, {10, 0}});
+    const test::SimResult r = test::simulate(controller, world, UavState{0, 0, 0, 0, 0}, 600);
+    EXPECT_TRUE(r.reached);
+    EXPECT_FALSE(r.collided);
+}
+
+TEST(DwaController, EaDwaReachesTheT4GoalInFreeSpace)
+{
+    const Config c = makePreset("ea-dwa");
+    BoxClearance free;
+    DwaController controller(c, free);
+    controller.setKeyPoints({{0, 0}, {10, 8}});
+    const test::SimResult r = test::simulate(controller, free, UavState{0, 0, 0, 0, 0}, 600);
+    EXPECT_TRUE(r.reached);
+    EXPECT_FALSE(r.collided);
+}
+
+TEST(DwaController, EaDwaAvoidsACrossingMover)
+{
+    const Config c = makePreset("ea-dwa");
+    BoxClearance free;
+    DwaController controller(c, free);
+    controller.setKeyPoints({{0, 0}, {10, 8}});
+    // Crosses the straight line around (5, 4).
+    const std::vector<PerceivedObstacle> movers{{{5.0, -2.0}, {0.5, 0.5}, {0.0, 0.6}}};
+    const test::SimResult r = test::simulate(controller, free, UavState{0, 0, 0.67, 0, 0}, 900, movers);
+    EXPECT_FALSE(r.collided);
+    EXPECT_TRUE(r.reached);
+}
+
+TEST(DwaController, GoalApproachCapsTheSpeedSoTheUavCanStopAtTheGoal)
+{
+    Config c = makePreset("ea-dwa");
+    BoxClearance free;
+    DwaController controller(c, free);
+    controller.setKeyPoints({{0, 0}, {2.5, 0}});
+    // 2.5 m - 0 from the goal: sqrt(2 * 0.2 * 2.5) = 1.0 m/s.
+    ControlOutput out = controller.step(UavState{0, 0, 0, 1.0, 0.0}, {});
+    EXPECT_NEAR(out.window.vMax, 1.0, 1e-12);
+    setParameter(c, "goal_approach", 0.0);
+    DwaController uncapped(c, free);
+    uncapped.setKeyPoints({{0, 0}, {2.5, 0}});
+    out = uncapped.step(UavState{0, 0, 0, 1.0, 0.0}, {});
+    EXPECT_NEAR(out.window.vMax, 1.6, 1e-12);
+}
+
+TEST(DwaController, LiteralStartReferenceAngTermKeepsTheUavFromTurning)
+{
+    // Documents why line_of_sight is the default: with a4 > a1 and Ang against the rollout's start
+    // heading, every turn toward an off-axis sub-goal scores lower than flying straight.
+    Config c = makePreset("ea-dwa");
+    setParameter(c, "angular_change_reference", std::string("start"));
+    BoxClearance free;
+    DwaController literal(c, free);
+    literal.setKeyPoints({{0, 0}, {10, 8}});
+    EXPECT_DOUBLE_EQ(literal.step(UavState{0, 0, 0, 1.0, 0.0}, {}).targetW, 0.0);
+    DwaController defaults(makePreset("ea-dwa"), free);
+    defaults.setKeyPoints({{0, 0}, {10, 8}});
+    EXPECT_GT(defaults.step(UavState{0, 0, 0, 1.0, 0.0}, {}).targetW, 0.0);
+}
+
+TEST(DwaController, EveryCommandRespectsTheLimitsInAClosedLoop)
+{
+    const Config c = makePreset("ea-dwa");
+    BoxClearance world({{4.0, 2.0, 6.0, 4.0}});
+    DwaController controller(c, world);
+    controller.setKeyPoints({{0, 0}, {10, 8}});
+    const std::vector<PerceivedObstacle> movers{{{8.0, 2.0}, {0.5, 0.5}, {-0.3, 0.2}}};
+    UavState s{0, 0, 0, 0, 0};
+    for (int k = 0; k < 150; ++k)
+    {
+        const ControlOutput out = controller.step(s, movers);
+        expectCommandWithinLimits(c, s, out);
+        s.x += out.v * std::cos(s.heading) * c.dt;
+        s.y += out.v * std::sin(s.heading) * c.dt;
+        s.heading += out.w * c.dt;
+        s.v = out.v;
+        s.w = out.w;
+    }
+}

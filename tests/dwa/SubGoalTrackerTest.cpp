@@ -1,0 +1,47 @@
+#include <gtest/gtest.h>
+
+#include "bgonav/dwa/SubGoalTracker.h"
+
+using namespace bgonav::dwa;
+
+TEST(SubGoalTracker, SwitchesWithinTheReachRadiusButNeverPastTheLast)
+{
+    SubGoalTracker t(1.0, 0.5);
+    t.setKeyPoints({{0, 0}, {5, 0}, {5, 5}});
+    t.update({0, 0});
+    EXPECT_EQ(t.index(), 1u);
+    t.update({3.9, 0});
+    EXPECT_EQ(t.index(), 1u);
+    t.update({4.1, 0});
+    EXPECT_EQ(t.index(), 2u);
+    t.update({5, 5});
+    EXPECT_EQ(t.index(), 2u);
+    EXPECT_TRUE(t.atLast());
+    EXPECT_TRUE(t.goalReached({5.0, 4.6}));
+    EXPECT_FALSE(t.goalReached({5.0, 4.4}));
+    EXPECT_FALSE(t.advance());
+    t.reset();
+    EXPECT_EQ(t.index(), 0u);
+}
+
+TEST(SubGoalTracker, APassedKeyPointWithinThePassRadiusIsNotChased)
+{
+    SubGoalTracker noPass(1.0, 0.5, 0.0), pass(1.0, 0.5, 2.0);
+    noPass.setKeyPoints({{0, 0}, {5, 0}, {5, 5}});
+    pass.setKeyPoints({{0, 0}, {5, 0}, {5, 5}});
+    noPass.update({0, 0});
+    pass.update({0, 0});
+    // 1.5 m beside the key point, just beyond its perpendicular.
+    noPass.update({5.1, 1.5});
+    pass.update({5.1, 1.5});
+    EXPECT_EQ(noPass.index(), 1u);
+    EXPECT_EQ(pass.index(), 2u);
+    // Before the perpendicular: keep the key point.
+    SubGoalTracker before(1.0, 0.5, 2.0);
+    before.setKeyPoints({{0, 0}, {5, 0}, {5, 5}});
+    before.update({0, 0});
+    before.update({4.9, 1.5});
+    EXPECT_EQ(before.index(), 1u);
+    EXPECT_TRUE(before.advance());
+    EXPECT_EQ(before.index(), 2u);
+}

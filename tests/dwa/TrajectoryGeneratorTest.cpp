@@ -1,0 +1,118 @@
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "TestWorlds.h"
+#include "bgonav/dwa/Config.h"
+#include "bgonav/dwa/TrajectoryGenerator.h"
+
+using namespace bgonav::dwa;
+using bgonav::dwa::test::BoxClearance;
+
+TEST(TrajectoryGenerator, RolloutCoversTheHorizonInSubSteps)
+{
+    const Config c = makePreset("ea-dwa");
+    BoxClearance free;
+    TrajectoryGenerator gen(c, free);
+    Trajectory t;
+    ASSERT_TRUE(gen.generate(UavState{0, 0, 0, 1.0, 0}, 1.0, 0.0, {}, t));
+    ASSERT_EQ(t.poses.size(), 31u);  // 3 s / 0.1 s + the start pose
+    EXPECT_NEAR(t.poses.back().x, 3.0, 1e-9);
+    EXPECT_NEAR(t.poses.back().y, 0.0, 1e-12);
+    EXPECT_DOUBLE_EQ(t.timeStep, 0.1);
+}
+
+TEST(TrajectoryGenerator, UnicycleArcMatchesTheExplicitEulerModel)
+{
+    const Config c = makePreset("ea-dwa");
+    BoxClearance free;
+    TrajectoryGenerator gen(c, free);
+    Trajectory t;
+    ASSERT_TRUE(gen.generate(UavState{1, 2, 0.3, 1.0, 0.2}, 1.0, 0.2, {}, t));
+    double x = 1, y = 2, th = 0.3;
+    for (int k = 1; k <= 30; ++k)
+    {
+        x += std::cos(th) * 0.1;
+        y += std::sin(th) * 0.1;
+        th += 0.2 * 0.1;
+        EXPECT_NEAR(t.poses[k].x, x, 1e-9);
+        EXPECT_NEAR(t.poses[k].y, y, 1e-9);
+        EXPECT_NEAR(t.poses[k].heading, th, 1e-12);
+    }
+}
+
+TEST(TrajectoryGenerator, RolloutNeverExceedsSpeedOrAccelerationLimits)
+{
+    Config c = makePreset("ea-dwa");
+    BoxClearance free;
+    TrajectoryGenerator gen(c, free);
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> uv(-1.0, 3.0), uw(-1.0, 1.0);
+    Trajectory t;
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        const UavState s{0, 0, 0, std::clamp(uv(rng), 0.0, 2.0), std::clamp(uw(rng), -0.349, 0.349)};
+        ASSERT_TRUE(gen.generate(s, uv(rng), uw(rng), {}, t));
+        double prevV = s.v, prevW = s.w;
+        for (std::size_t k = 1; k < t.poses.size(); ++k)
+        {
+            const double v = std::hypot(t.poses[k].x - t.poses[k - 1].x, t.poses[k].y - t.poses[k - 1].y) / 0.1;
+            const double w = (t.poses[k].heading - t.poses[k - 1].heading) / 0.1;
+            EXPECT_LE(v, c.max_speed + 1e-9);
+            EXPECT_LE(std::abs(w), c.max_yaw_rate + 1e-9);
+            EXPECT_LE(std::abs(v - prevV), c.max_accel * 0.1 + 1e-9);
+            EXPECT_LE(std::abs(w - prevW), c.max_yaw_accel * 0.1 + 1e-9);
+            prevV = v;
+            prevW = w;
+        }
+    }
+}
+
+TEST(TrajectoryGenerator, StaticCollisionWithinTheHorizonIsReported)
+{
+    const Config c = makePreset("ea-dwa");  // radius 0.5
+    BoxClearance wall({{2.7, -1.0, 3.0, 1.0}});
+    TrajectoryGenerator gen(c, wall);
+    Trajectory t;
+    EXPECT_FALSE(gen.generate(UavState{0, 0, 0, 1.0, 0}, 1.0, 0.0, {}, t));  // front reaches 2.7 at t = 2.2 s
+    EXPECT_TRUE(gen.generate(UavState{0, 0, 0, 1.0, 0}, 0.0, 0.0, {}, t));   // braking at 0.2 m/s^2 stops short: x = 2.07
+}
+
+TEST(TrajectoryGenerator, MoverOnACollisionCourseIsPredictedWithConstantVelocity)
+{
+    const Config c = makePreset("ea-dwa");
+    BoxClearance free;
+    TrajectoryGenerator gen(c, free);
+    Trajectory t;
+    // Mover 0.5 m half-size at (6, 0) closing at 2 m/s: meets the UAV flying at 1 m/s near t = 1.7 s.
+    const PerceivedObstacle headOn{{6.0, 0.0}, {0.5, 0.5}, {-2.0, 0.0}};
+    EXPECT_FALSE(gen.generate(UavState{0, 0, 0, 1.0, 0}, 1.0, 0.0, {headOn}, t));
+    // The same mover moving away is no threat although it is on the line.
+    const PerceivedObstacle away{{6.0, 0.0}, {0.5, 0.5}, {2.0, 0.0}};
+    EXPECT_TRUE(gen.generate(UavState{0, 0, 0, 1.0, 0}, 1.0, 0.0, {away}, t));
+    EXPECT_NEAR(t.minClearance, std::min(3.0, 6.0 - 0.5 - 0.5), 1e-9);  // closest at t = 0 ... capped by r1
+}
+
+TEST(TrajectoryGenerator, SkippedClearanceQueriesKeepTheCappedMinimumExact)
+{
+    const Config c = makePreset("ea-dwa");  // cap = r1 = 3
+    BoxClearance world({{4.0, -0.5, 5.0, 0.5}, {1.0, 3.0, 2.0, 9.0}, {-6.0, -6.0, -5.0, 6.0}});
+    TrajectoryGenerator gen(c, world);
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> uv(0.0, 2.0), uw(-0.349, 0.349), uh(-M_PI, M_PI);
+    Trajectory t;
+    int admissible = 0;
+    for (int trial = 0; trial < 300; ++trial)
+    {
+        const UavState s{0, 0, uh(rng), uv(rng), 0.0};
+        if (!gen.generate(s, uv(rng), uw(rng), {}, t))
+            continue;
+        ++admissible;
+        double expected = 3.0;
+        for (std::size_t k = 1; k < t.poses.size(); ++k)
+            expected = std::min(expected, test::discToRects(world, t.poses[k].x, t.poses[k].y, 0.5));
+        EXPECT_NEAR(t.minClearance, expected, 1e-12);
+    }
+    EXPECT_GT(admissible, 50);
+}
