@@ -1,5 +1,6 @@
 #include "bgonav/world/World.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -61,6 +62,94 @@ namespace bgonav
             AnyContact data;
             manager.collide(&query, &data, stopAtFirstContact);
             return data.hit;
+        }
+
+        /** \brief Squared distance from point p to box b over the first `dim` axes. */
+        double pointBoxSquaredDistance(const Eigen::Vector3d &p, const Box &b, int dim)
+        {
+            double s = 0.0;
+            for (int i = 0; i < dim; ++i)
+            {
+                const double below = b.min[i] - p[i], above = p[i] - b.max[i];
+                const double d = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
+                s += d * d;
+            }
+            return s;
+        }
+
+        /** \brief Exact squared distance from the segment a + t*d, t in [0, 1], to box b. Along the
+            segment the squared point-box distance is convex and piecewise quadratic, with pieces ending
+            where a coordinate crosses a face plane; the minimum of each piece is in closed form. */
+        double segmentBoxSquaredDistance(const Eigen::Vector3d &a, const Eigen::Vector3d &d, const Box &b, int dim)
+        {
+            double breaks[8];
+            int count = 0;
+            breaks[count++] = 0.0;
+            breaks[count++] = 1.0;
+            for (int i = 0; i < dim; ++i)
+            {
+                if (d[i] == 0.0)
+                    continue;
+                for (double plane : {b.min[i], b.max[i]})
+                {
+                    const double t = (plane - a[i]) / d[i];
+                    if (t > 0.0 && t < 1.0)
+                        breaks[count++] = t;
+                }
+            }
+            for (int k = 1; k < count; ++k)  // insertion sort of at most 8 values
+                for (int m = k; m > 0 && breaks[m] < breaks[m - 1]; --m)
+                    std::swap(breaks[m], breaks[m - 1]);
+            double best = pointBoxSquaredDistance(a, b, dim);
+            for (int k = 0; k + 1 < count; ++k)
+            {
+                const double t0 = breaks[k], t1 = breaks[k + 1];
+                if (!(t1 > t0))
+                    continue;
+                const double tm = 0.5 * (t0 + t1);
+                // On this piece every axis is either inside the slab (no contribution) or on one side of
+                // it, contributing (a_i + t d_i - plane)^2. Sum the quadratic A t^2 + B t.
+                double quadratic = 0.0, linear = 0.0;
+                for (int i = 0; i < dim; ++i)
+                {
+                    const double x = a[i] + tm * d[i];
+                    const double plane = x < b.min[i] ? b.min[i] : (x > b.max[i] ? b.max[i] : x);
+                    if (plane == x)
+                        continue;
+                    const double offset = a[i] - plane;
+                    quadratic += d[i] * d[i];
+                    linear += 2.0 * offset * d[i];
+                }
+                double t = quadratic > 0.0 ? -linear / (2.0 * quadratic) : t0;
+                t = std::min(std::max(t, t0), t1);
+                best = std::min(best, pointBoxSquaredDistance(a + t * d, b, dim));
+            }
+            return std::min(best, pointBoxSquaredDistance(a + d, b, dim));
+        }
+
+        /** \brief Narrow phase of the swept check. FCL's GJK for capsule-box pairs has an absolute
+            tolerance: measured on FCL 0.7.0, segments penetrating a box face by up to ~1e-7 m were
+            reported free. The capsule-box test is therefore done in closed form on the candidate boxes
+            that FCL's broad phase returns for the capsule's AABB. */
+        struct ExactSweep
+        {
+            Eigen::Vector3d from;
+            Eigen::Vector3d axis;
+            double squaredRadius;
+            int dimension;
+            bool hit{false};
+        };
+
+        bool stopAtFirstSweptContact(fcl::CollisionObjectd *o1, fcl::CollisionObjectd *o2, void *data)
+        {
+            auto *sweep = static_cast<ExactSweep *>(data);
+            if (sweep->hit)
+                return true;
+            const void *user = o1->getUserData() != nullptr ? o1->getUserData() : o2->getUserData();
+            const Box &box = *static_cast<const Box *>(user);
+            sweep->hit = segmentBoxSquaredDistance(sweep->from, sweep->axis, box, sweep->dimension) <=
+                         sweep->squaredRadius;
+            return sweep->hit;
         }
 
         void requireRadius(double radius)
@@ -133,6 +222,9 @@ namespace bgonav
             fcl::Transform3d pose = fcl::Transform3d::Identity();
             pose.translation() = b.center();
             fcl_->objects.push_back(std::make_unique<fcl::CollisionObjectd>(geometry, pose));
+            // The exact swept narrow phase reads the box back from here; obstacles_ is never resized
+            // after construction and its buffer survives moves of the World.
+            fcl_->objects.back()->setUserData(&b);
             raw.push_back(fcl_->objects.back().get());
         }
         fcl_->manager.registerObjects(raw);
@@ -195,7 +287,9 @@ namespace bgonav
         StackQueryObject query(capsule, pose);
         const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius);
         query.setWorldAABB(from.cwiseMin(to) - r, from.cwiseMax(to) + r);
-        return !collidesWithAny(fcl_->manager, query);
+        ExactSweep sweep{from, axis, radius * radius, dimension_};
+        fcl_->manager.collide(&query, &sweep, stopAtFirstSweptContact);
+        return !sweep.hit;
     }
 
     double World::distance(const Eigen::Vector3d &p) const

@@ -36,7 +36,10 @@ namespace bgonav
         bool isFree(const Eigen::Vector3d &p, double radius) const;
 
         /** \brief Exact swept check: the sphere moved along the straight segment a -> b (a capsule)
-            touches no obstacle. */
+            touches no obstacle (touching counts as collision). The capsule (an fcl::Capsuled with a
+            tight AABB) goes through FCL's broad phase; each candidate box is then tested in closed form
+            (segment-box distance <= radius), because FCL's GJK capsule-box test has a tolerance of about
+            1e-7 m and would accept motions that just touch or graze a box. */
         bool isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const;
 
         double distance(const Eigen::Vector3d &p) const override;
