@@ -38,6 +38,7 @@ namespace bgonav::dwa
                 add("max_accel", Kind::Positive, &Config::max_accel);
                 add("max_yaw_accel", Kind::Positive, &Config::max_yaw_accel);
                 add("brake_decel", Kind::NonNegative, &Config::brake_decel);
+                add("collision_margin", Kind::NonNegative, &Config::collision_margin);
                 add("dt", Kind::Positive, &Config::dt);
                 add("horizon", Kind::Positive, &Config::horizon);
                 add("sub_step", Kind::Positive, &Config::sub_step);
@@ -133,12 +134,14 @@ namespace bgonav::dwa
             (name == "v_samples" ? config.v_samples : config.w_samples) = static_cast<int>(value);
             return;
         }
-        if (name == "danger_ranges" || name == "replan_advance" || name == "goal_approach")
+        if (name == "danger_ranges" || name == "replan_advance" || name == "goal_approach" || name == "safe_stop")
         {
             checkValue("", name, Kind::Flag, value);
-            (name == "danger_ranges" ? config.danger_ranges
-                                     : name == "replan_advance" ? config.replan_advance : config.goal_approach) =
-                value != 0.0;
+            bool &flag = name == "danger_ranges"    ? config.danger_ranges
+                         : name == "replan_advance" ? config.replan_advance
+                         : name == "goal_approach"  ? config.goal_approach
+                                                    : config.safe_stop;
+            flag = value != 0.0;
             return;
         }
         if (name == "window")
@@ -220,7 +223,7 @@ namespace bgonav::dwa
         if (used == 0 || used != value.size())
         {
             if (name != "v_samples" && name != "w_samples" && name != "danger_ranges" && name != "replan_advance" &&
-                name != "goal_approach" &&
+                name != "goal_approach" && name != "safe_stop" &&
                 fields().count(name) == 0)
                 throw InputError("", name, "unknown local planner parameter");
             throw InputError("", name, "expected a number, got '" + value + "'");
@@ -232,7 +235,7 @@ namespace bgonav::dwa
     {
         std::vector<std::string> names{"window", "normalization", "angular_change_reference", "method",
                                        "v_samples", "w_samples", "danger_ranges", "replan_advance",
-                                       "goal_approach"};
+                                       "goal_approach", "safe_stop"};
         for (const auto &[name, field] : fields())
             names.push_back(name);
         return names;
@@ -252,6 +255,9 @@ namespace bgonav::dwa
                                                    text(c.sub_step));
         if (c.horizon / c.sub_step > 100000.0)
             throw InputError(file, "sub_step", "more than 100000 rollout steps per horizon");
+        if (c.collision_margin >= c.effectiveClearanceCap())
+            throw InputError(file, "collision_margin", "expected collision_margin < the clearance cap (" +
+                                                           text(c.effectiveClearanceCap()) + ")");
         if (c.dt > c.horizon)
             throw InputError(file, "dt", "expected dt <= horizon = " + text(c.horizon) + ", got " + text(c.dt));
     }

@@ -39,13 +39,17 @@ namespace bgonav::dwa
     {
         LocalPlanner::reset();
         in_extreme_ = false;
+        has_previous_ = false;
     }
 
     ControlOutput DwaController::step(const UavState &state, const std::vector<PerceivedObstacle> &movers)
     {
         const Eigen::Vector2d position = state.position();
         if (tracker_.empty())
+        {
+            has_previous_ = false;
             return brakingOutput(state);
+        }
         tracker_.update(position);
 
         const DangerAssessment danger = governor_.assess(state, movers);
@@ -55,7 +59,8 @@ namespace bgonav::dwa
             // "Replan toward the next waypoint": once per entry into the zone, skip the current sub-goal
             // when the straight way to the next key point is statically free for the UAV's disc.
             if (!in_extreme_ && config_.replan_advance && !tracker_.atLast() &&
-                segmentKeepsClearance(position, tracker_.next(), statics_, config_.radius, config_.keypoint_check_step))
+                segmentKeepsClearance(position, tracker_.next(), statics_, config_.radius + config_.collision_margin,
+                                      config_.keypoint_check_step))
                 replanned = tracker_.advance();
             in_extreme_ = true;
         }
@@ -66,6 +71,7 @@ namespace bgonav::dwa
         {
             ControlOutput out = brakingOutput(state);
             out.goalReached = true;
+            has_previous_ = false;
             out.zone = danger.zone;
             out.nearestMoverDistance = danger.distance;
             return out;
@@ -123,6 +129,12 @@ namespace bgonav::dwa
                 evaluate(v, 0.0);  // flying straight is always a candidate when the window allows it
         }
 
+        // The previous step's choice, if still inside the window: continuing a plan that was admissible keeps
+        // the safe-stop condition recursively feasible even though the grid of samples moves with the state.
+        if (has_previous_ && previous_v_ >= window.vMin && previous_v_ <= window.vMax && previous_w_ >= window.wMin &&
+            previous_w_ <= window.wMax)
+            evaluate(previous_v_, previous_w_);
+
         ControlOutput out;
         out.zone = danger.zone;
         out.nearestMoverDistance = danger.distance;
@@ -134,6 +146,7 @@ namespace bgonav::dwa
         out.subGoal = tracker_.current();
         out.subGoalIndex = tracker_.index();
 
+        has_previous_ = !sample_v_.empty();
         if (sample_v_.empty())
         {
             ControlOutput brake = brakingOutput(state);
@@ -158,6 +171,8 @@ namespace bgonav::dwa
 
         out.targetV = sample_v_[best];
         out.targetW = sample_w_[best];
+        previous_v_ = out.targetV;
+        previous_w_ = out.targetW;
         out.score = total_[best];
         generator_.generate(state, out.targetV, out.targetW, movers, out.chosen);
         out.v = approach(v0, out.targetV, config_.max_accel * config_.dt);

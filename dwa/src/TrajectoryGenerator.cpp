@@ -71,7 +71,7 @@ namespace bgonav::dwa
             if (lastQuery < 0.0 || lastQuery - kLipschitz * travelled <= cap_)
             {
                 const double clearance = statics_->distance(Eigen::Vector3d(x, y, 0.0)) - radius;
-                if (clearance <= 0.0)
+                if (clearance <= config_.collision_margin)
                 {
                     trajectory.poses.resize(static_cast<std::size_t>(k) + 1);
                     trajectory.minClearance = 0.0;
@@ -89,7 +89,7 @@ namespace bgonav::dwa
                                                   m.centre.y() + m.velocity.y() * t, m.halfSize.x(),
                                                   m.halfSize.y()) -
                                  radius;
-                if (d <= 0.0)
+                if (d <= config_.collision_margin)
                 {
                     trajectory.poses.resize(static_cast<std::size_t>(k) + 1);
                     trajectory.minClearance = 0.0;
@@ -99,6 +99,33 @@ namespace bgonav::dwa
             }
         }
         trajectory.minClearance = minClearance;
+        return !config_.safe_stop || canStopFrom(x, y, theta, v, w);
+    }
+
+    bool TrajectoryGenerator::canStopFrom(double x, double y, double theta, double v, double w) const
+    {
+        // Brake along the rollout's continuation until standing still, yaw rate ramped to 0; the moving
+        // obstacles are not predicted this far ahead.
+        const double h = config_.sub_step;
+        const double dv = config_.effectiveBrakeDecel() * h;
+        const double dw = config_.max_yaw_accel * h;
+        double lastQuery = -1.0, travelled = 0.0;
+        while (v > 0.0)
+        {
+            v = std::max(0.0, v - dv);
+            w = approach(w, 0.0, dw);
+            x += v * std::cos(theta) * h;
+            y += v * std::sin(theta) * h;
+            theta += w * h;
+            travelled += v * h;
+            if (lastQuery < 0.0 || lastQuery - kLipschitz * travelled <= config_.collision_margin)
+            {
+                lastQuery = statics_->distance(Eigen::Vector3d(x, y, 0.0)) - config_.radius;
+                if (lastQuery <= config_.collision_margin)
+                    return false;
+                travelled = 0.0;
+            }
+        }
         return true;
     }
 }  // namespace bgonav::dwa

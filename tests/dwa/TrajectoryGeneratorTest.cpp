@@ -71,7 +71,9 @@ TEST(TrajectoryGenerator, RolloutNeverExceedsSpeedOrAccelerationLimits)
 
 TEST(TrajectoryGenerator, StaticCollisionWithinTheHorizonIsReported)
 {
-    const Config c = makePreset("ea-dwa");  // radius 0.5
+    Config c = makePreset("ea-dwa");  // radius 0.5
+    setParameter(c, "safe_stop", 0.0);
+    setParameter(c, "collision_margin", 0.0);
     BoxClearance wall({{2.7, -1.0, 3.0, 1.0}});
     TrajectoryGenerator gen(c, wall);
     Trajectory t;
@@ -115,4 +117,34 @@ TEST(TrajectoryGenerator, SkippedClearanceQueriesKeepTheCappedMinimumExact)
         EXPECT_NEAR(t.minClearance, expected, 1e-12);
     }
     EXPECT_GT(admissible, 50);
+}
+
+TEST(TrajectoryGenerator, CollisionMarginWidensTheStaticCheck)
+{
+    Config c = makePreset("ea-dwa");
+    setParameter(c, "safe_stop", 0.0);
+    setParameter(c, "collision_margin", 0.0);
+    BoxClearance wall({{-5.0, 0.8, 5.0, 1.0}});  // 0.3 m beside the disc, parallel to the flight
+    Trajectory t;
+    EXPECT_TRUE(TrajectoryGenerator(c, wall).generate(UavState{0, 0, 0, 1.0, 0}, 1.0, 0.0, {}, t));
+    EXPECT_NEAR(t.minClearance, 0.3, 1e-12);
+    setParameter(c, "collision_margin", 0.35);
+    EXPECT_FALSE(TrajectoryGenerator(c, wall).generate(UavState{0, 0, 0, 1.0, 0}, 1.0, 0.0, {}, t));
+}
+
+TEST(TrajectoryGenerator, SafeStopRejectsRolloutsThatCannotBrakeBeforeAWallBeyondTheHorizon)
+{
+    Config c = makePreset("ea-dwa");  // 2 m/s needs 10 m to stop at 0.2 m/s^2
+    BoxClearance wall({{9.0, -5.0, 10.0, 5.0}});
+    Trajectory t;
+    // Full speed for 3 s ends at x = 6 (front 6.5 < 9): inside the horizon there is no collision ...
+    setParameter(c, "safe_stop", 0.0);
+    EXPECT_TRUE(TrajectoryGenerator(c, wall).generate(UavState{0, 0, 0, 2.0, 0}, 2.0, 0.0, {}, t));
+    // ... but the UAV could not stop before the wall afterwards.
+    setParameter(c, "safe_stop", 1.0);
+    TrajectoryGenerator gen(c, wall);
+    EXPECT_FALSE(gen.generate(UavState{0, 0, 0, 2.0, 0}, 2.0, 0.0, {}, t));
+    EXPECT_FALSE(gen.canStopFrom(0, 0, 0, 2.0, 0));      // 10 m straight ahead: front at 10.5
+    EXPECT_TRUE(gen.canStopFrom(0, 0, 0, 1.0, 0));       // 2.5 m
+    EXPECT_TRUE(gen.canStopFrom(0, 0, M_PI, 2.0, 0));    // braking away from the wall
 }

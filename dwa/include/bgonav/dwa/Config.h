@@ -55,12 +55,18 @@ namespace bgonav::dwa
         double max_accel{0.2};                   ///< m/s^2
         double max_yaw_accel{0.8726646259971648};///< rad/s^2 (5 pi/18)
         double brake_decel{0.0};                 ///< m/s^2 used to stop; 0 means max_accel
+        /** \brief m: a predicted pose collides when its surface clearance is <= this (covers the error of an
+            approximate ClearanceSource such as DistanceField2D: set it to at least the field's resolution). */
+        double collision_margin{0.1};
 
         // Sampling and prediction
         double dt{0.1};        ///< s, control period
         double horizon{3.0};   ///< s, prediction horizon T
         double sub_step{0.1};  ///< s, rollout integration step
         WindowKind window{WindowKind::Horizon};
+        /** \brief Safe-velocity set V_s (thesis 4.3.1): keep only rollouts from whose end the UAV can
+            still brake to a standstill clear of the static obstacles. */
+        bool safe_stop{true};
         int v_samples{20};
         int w_samples{21};
 

@@ -12,7 +12,7 @@ namespace bgonav::dwa
 {
     /** \brief DWA / EA-DWA. Each step: sub-goal switching; danger assessment (governor caps the window);
         window (period or horizon); v_samples x w_samples targets (+ an exact w = 0 when the window
-        crosses it); rollouts that collide are discarded; each critic's raw scores are normalised over
+        crosses it, + the previous step's choice when still inside the window); rollouts that collide are discarded; each critic's raw scores are normalised over
         the admissible set and the weighted sum is maximised (ties: the first sample in v-major order).
         No admissible candidate: brake at brake_decel. Extreme zone: stop (brake) and, when replan_advance
         is on and the straight segment to the next key point keeps clearance > radius, re-target the
@@ -33,6 +33,9 @@ namespace bgonav::dwa
         DangerGovernor governor_;
         std::vector<std::unique_ptr<TrajectoryCritic>> critics_;
         bool in_extreme_{false};
+        bool has_previous_{false};
+        double previous_v_{0.0};
+        double previous_w_{0.0};
         // Scratch reused across steps (no allocation in the loop once sized).
         Trajectory scratch_;
         std::vector<double> sample_v_, sample_w_;

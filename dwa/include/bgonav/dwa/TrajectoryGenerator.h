@@ -12,8 +12,11 @@ namespace bgonav::dwa
         collision (NOTES 1). Per sub-step h: the simulated velocity is ramped toward the target by at most
         max_accel*h (max_yaw_accel*h), as Nav2's StandardTrajectoryGenerator does, then
         x += v cos(theta) h, y += v sin(theta) h, theta += w h. Every pose after the start is checked
-        against the static obstacles (ClearanceSource::distance - radius <= 0) and against every mover
+        against the static obstacles (ClearanceSource::distance - radius <= collision_margin) and every mover
         box at that pose's time (constant-velocity prediction); the first collision ends the rollout.
+        With safe_stop, a rollout is also inadmissible when the UAV could not brake to a standstill from
+        its end state without hitting a static obstacle (canStopFrom): the horizon alone does not protect
+        a UAV whose stopping distance (v^2 / 2a, 10 m at 2 m/s and 0.2 m/s^2) exceeds it.
 
         Static clearance is queried only where it can matter: the clearance of a point is Lipschitz, so
         after a query at distance c the next query is skipped while c - sqrt(2) * travelled > cap
@@ -30,6 +33,11 @@ namespace bgonav::dwa
                       const std::vector<PerceivedObstacle> &movers, Trajectory &trajectory) const;
 
         int steps() const { return steps_; }
+
+        /** \brief The safe-velocity condition (thesis V_s, v <= sqrt(2 D a_b), taken literally as "can
+            still stop"): braking at brake_decel from (x, y, theta, v, w), yaw rate ramped to 0, reaches
+            standstill without touching a static obstacle. */
+        bool canStopFrom(double x, double y, double theta, double v, double w) const;
 
     private:
         Config config_;
