@@ -17,7 +17,9 @@ namespace bgonav
     Eigen::Vector3d statePosition(const ompl::base::StateSpace &space, const ompl::base::State *state);
 
     /** \brief OMPL state validity on a bgonav::World: inside the space bounds and a sphere of radius
-        `radius` at the state's position touches no obstacle. clearance() is exact (fcl::distance). */
+        `radius` at the state's position touches no obstacle. clearance() is exact (fcl::distance) minus
+        the radius: negative inside the inflated obstacles. The constructors throw std::invalid_argument
+        for a null world, a negative radius, or a space whose dimension differs from the world's. */
     class WorldValidityChecker : public ompl::base::StateValidityChecker
     {
     public:
@@ -36,8 +38,12 @@ namespace bgonav
     };
 
     /** \brief Exact motion validation: the sphere swept along the straight motion (a capsule) touches no
-        obstacle and the end state is valid. Unlike OMPL's DiscreteMotionValidator it cannot cut corners.
-        Rotation in SE2/SE3 is ignored (the body is a sphere). */
+        obstacle and the end state is valid (si->isValid, so the bounds too). Unlike OMPL's
+        DiscreteMotionValidator it cannot cut corners. Rotation in SE2/SE3 is ignored (the body is a
+        sphere). As OMPL's validators, s1 is assumed valid and valid_/invalid_ count the motions checked.
+        The lastValid overload, on an invalid motion, bisects on the swept check for the last time t in
+        [0, 1] up to which the motion is free and inside the bounds (to 1e-4 of the motion, never past
+        the first contact), and sets lastValid.second = t and, if lastValid.first is not null, that state. */
     class WorldMotionValidator : public ompl::base::MotionValidator
     {
     public:
