@@ -104,13 +104,16 @@ namespace bgonav::dwa
 
     bool TrajectoryGenerator::canStopFrom(double x, double y, double theta, double v, double w) const
     {
-        // Brake along the rollout's continuation until standing still, yaw rate ramped to 0; the moving
-        // obstacles are not predicted this far ahead.
+        // Brake along the rollout's continuation until standing still; the moving obstacles are not
+        // predicted this far ahead. First, in sub-steps, while the yaw rate ramps to 0.
         const double h = config_.sub_step;
-        const double dv = config_.effectiveBrakeDecel() * h;
+        const double brake = config_.effectiveBrakeDecel();
+        const double dv = brake * h;
         const double dw = config_.max_yaw_accel * h;
+        const double margin = config_.collision_margin;
+        const double radius = config_.radius;
         double lastQuery = -1.0, travelled = 0.0;
-        while (v > 0.0)
+        while (v > 0.0 && w != 0.0)
         {
             v = std::max(0.0, v - dv);
             w = approach(w, 0.0, dw);
@@ -118,14 +121,38 @@ namespace bgonav::dwa
             y += v * std::sin(theta) * h;
             theta += w * h;
             travelled += v * h;
-            if (lastQuery < 0.0 || lastQuery - kLipschitz * travelled <= config_.collision_margin)
+            if (lastQuery < 0.0 || lastQuery - kLipschitz * travelled <= margin)
             {
-                lastQuery = statics_->distance(Eigen::Vector3d(x, y, 0.0)) - config_.radius;
-                if (lastQuery <= config_.collision_margin)
+                lastQuery = statics_->distance(Eigen::Vector3d(x, y, 0.0)) - radius;
+                if (lastQuery <= margin)
                     return false;
                 travelled = 0.0;
             }
         }
-        return true;
+        if (v <= 0.0)
+            return true;
+        // Then straight: the stopping distance of the discrete braking, checked along the ray at points
+        // at most one sub-step of travel apart, skipping those the last clearance query proves free.
+        const int n = static_cast<int>(std::floor(v / dv));
+        const double length = h * (n * v - dv * n * (n + 1) / 2.0);
+        const double cx = std::cos(theta), cy = std::sin(theta);
+        double along = 0.0;
+        double provablyFree = lastQuery >= 0.0 ? (lastQuery - margin) / kLipschitz - travelled : -1.0;
+        for (;;)
+        {
+            if (provablyFree <= 0.0)
+            {
+                const double c = statics_->distance(Eigen::Vector3d(x + cx * along, y + cy * along, 0.0)) - radius;
+                if (c <= margin)
+                    return false;
+                provablyFree = 0.999 * (c - margin) / kLipschitz;
+            }
+            if (along >= length)
+                return true;
+            const double speedHere = std::sqrt(std::max(0.0, v * v - 2.0 * brake * along));
+            const double step = std::min(length - along, std::max({speedHere * h, 1e-3, provablyFree}));
+            along += step;
+            provablyFree -= step;
+        }
     }
 }  // namespace bgonav::dwa
