@@ -96,21 +96,22 @@ const ob::State *bgonav::BGORRT::nearestGoalTarget(const ob::State *p) const
     return best;
 }
 
-bool bgonav::BGORRT::edgeAllowed(const Motion *from, const ob::State *to) const
+bool bgonav::BGORRT::edgeAllowed(const Motion *from, const ob::State *to, bool closing) const
 {
     const KinematicConstraints &kc = settings_.constraints();
     if (!position_ || !kc.any())
         return true;
     const Eigen::Vector3d a = position_->get(from->state);
     const Eigen::Vector3d b = position_->get(to);
-    if (!kc.segmentAllowed(a, b))
+    if (!kc.segmentAllowed(a, b, closing))
         return false;
     return !from->parent || kc.turnAllowed(position_->get(from->parent->state), a, b);
 }
 
 bgonav::BGORRT::Motion *bgonav::BGORRT::tryConnectToGoal(Motion *motion, const ob::State *target)
 {
-    if (!edgeAllowed(motion, target) || !si_->checkMotion(motion->state, target))
+    // The closing edge ends the flight, so it is exempt from the minimum segment length (see header).
+    if (!edgeAllowed(motion, target, true) || !si_->checkMotion(motion->state, target))
         return nullptr;
     auto *goalMotion = new Motion(si_);
     si_->copyState(goalMotion->state, target);

@@ -51,7 +51,7 @@ bgonav::KinematicViolation bgonav::checkKinematics(const KinematicConstraints &c
     for (std::size_t i = 0; i < path.getStateCount(); ++i)
         p.push_back(access.get(path.getState(i)));
     for (std::size_t i = 0; i + 1 < p.size(); ++i)
-        if (!constraints.segmentAllowed(p[i], p[i + 1], !checkLength))
+        if (!constraints.segmentAllowed(p[i], p[i + 1], !checkLength || i + 2 == p.size()))
         {
             result.ok = false;
             result.index = i;

@@ -113,7 +113,7 @@ bool bgonav::greedyPrune(og::PathGeometric &path, const KinematicConstraints &co
         {
             if (constraints.any())
             {
-                if (!constraints.segmentAllowed(p[j], p[cur]))
+                if (!constraints.segmentAllowed(p[j], p[cur], cur == n - 1))
                     continue;
                 if (hasNext && !constraints.turnAllowed(p[j], p[cur], p[next]))
                     continue;

@@ -31,7 +31,9 @@ namespace bgonav
          threshold is 2.2e-16, so an attracted step would never land on the goal by chance).
        - Approximate solutions: yes. If time runs out, the branch closest to the goal is returned as
          APPROXIMATE_SOLUTION (TIMEOUT when the tree never grew beyond the start).
-       - Kinematic constraints on the returned path: on the pruned polyline every constraint holds; the B-spline
+       - Kinematic constraints on the returned path: on the pruned polyline every constraint holds, except that the
+         final segment into the goal is exempt from the minimum segment length (it ends the flight; without the
+         exemption nodes piling up within L of the goal could never close); the B-spline
          samples keep the climb and turn limits (checked per chord) but are exempt from the minimum segment length.
        - The termination condition is polled in every loop, pruning and smoothing included; when it fires during
          post-processing the best valid path so far is returned.
@@ -45,6 +47,7 @@ namespace bgonav
         explicit BGORRT(const ompl::base::SpaceInformationPtr &si);
         ~BGORRT() override;
 
+        using ompl::base::Planner::solve;
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;
         void setup() override;
@@ -94,7 +97,7 @@ namespace bgonav
         /** \brief The goal state (attraction target) nearest to p, or nullptr. */
         const ompl::base::State *nearestGoalTarget(const ompl::base::State *p) const;
         /** \brief Kinematic test of the edge from → to, given the parent of from (or nullptr). */
-        bool edgeAllowed(const Motion *from, const ompl::base::State *to) const;
+        bool edgeAllowed(const Motion *from, const ompl::base::State *to, bool closing = false) const;
         /** \brief Tries a straight edge from motion to the goal target; returns the goal motion or nullptr. */
         Motion *tryConnectToGoal(Motion *motion, const ompl::base::State *target);
         void takeGoalTargets(bool force);

@@ -48,6 +48,7 @@ namespace bgonav
         explicit BGORRTConnect(const ompl::base::SpaceInformationPtr &si);
         ~BGORRTConnect() override;
 
+        using ompl::base::Planner::solve;
         ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
         void clear() override;
         void setup() override;

@@ -41,7 +41,9 @@ namespace bgonav
     };
 
     /** \brief Checks every segment and every interior vertex of the path (positions via PositionAccess).
-        With checkLength false the minimum segment length is not checked (densely sampled splines). */
+        The last segment (into the goal) is exempt from the minimum segment length: it ends the flight, and the
+        planners allow it to be shorter. With checkLength false the minimum segment length is not checked at all
+        (densely sampled splines). */
     KinematicViolation checkKinematics(const KinematicConstraints &constraints,
                                        const ompl::geometric::PathGeometric &path, bool checkLength = true);
 }  // namespace bgonav

@@ -11,7 +11,8 @@ namespace bgonav
 
         Deterministic: from the last state, connect to the farthest earlier state (lowest index) whose straight
         motion passes `si->checkMotion`, make that the current state, repeat until the first state. A shortcut
-        is also refused if it breaks a kinematic constraint: its length and climb, the turn at its end (with the
+        is also refused if it breaks a kinematic constraint: its length (except for the segment into the goal, as in
+        checkKinematics) and climb, the turn at its end (with the
         segment already kept after it) and the turn at its start (with the original segment before it), so the
         original segment is always a feasible fallback and pruning never creates a violation that the input did
         not have. The result is never longer than the input (triangle inequality; checked).
