@@ -134,13 +134,15 @@ namespace bgonav::dwa
             (name == "v_samples" ? config.v_samples : config.w_samples) = static_cast<int>(value);
             return;
         }
-        if (name == "danger_ranges" || name == "replan_advance" || name == "goal_approach" || name == "safe_stop")
+        if (name == "danger_ranges" || name == "replan_advance" || name == "goal_approach" || name == "safe_stop" ||
+            name == "evade_closing")
         {
             checkValue("", name, Kind::Flag, value);
             bool &flag = name == "danger_ranges"    ? config.danger_ranges
                          : name == "replan_advance" ? config.replan_advance
                          : name == "goal_approach"  ? config.goal_approach
-                                                    : config.safe_stop;
+                         : name == "safe_stop"      ? config.safe_stop
+                                                    : config.evade_closing;
             flag = value != 0.0;
             return;
         }
@@ -223,7 +225,7 @@ namespace bgonav::dwa
         if (used == 0 || used != value.size())
         {
             if (name != "v_samples" && name != "w_samples" && name != "danger_ranges" && name != "replan_advance" &&
-                name != "goal_approach" && name != "safe_stop" &&
+                name != "goal_approach" && name != "safe_stop" && name != "evade_closing" &&
                 fields().count(name) == 0)
                 throw InputError("", name, "unknown local planner parameter");
             throw InputError("", name, "expected a number, got '" + value + "'");
@@ -235,7 +237,7 @@ namespace bgonav::dwa
     {
         std::vector<std::string> names{"window", "normalization", "angular_change_reference", "method",
                                        "v_samples", "w_samples", "danger_ranges", "replan_advance",
-                                       "goal_approach", "safe_stop"};
+                                       "goal_approach", "safe_stop", "evade_closing"};
         for (const auto &[name, field] : fields())
             names.push_back(name);
         return names;

@@ -1,6 +1,7 @@
 #include "bgonav/dwa/DangerGovernor.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "bgonav/dwa/Geometry2D.h"
 
@@ -18,6 +19,13 @@ namespace bgonav::dwa
                 result.distance = d;
                 result.nearest = i;
             }
+        }
+        if (!movers.empty())
+        {
+            const double t = config_.dt;
+            const Eigen::Vector2d ahead =
+                p + std::max(0.0, state.v) * t * Eigen::Vector2d(std::cos(state.heading), std::sin(state.heading));
+            result.closing = moverClearance(ahead, config_.radius, movers[result.nearest], t) < result.distance;
         }
         if (!config_.danger_ranges)
             return result;

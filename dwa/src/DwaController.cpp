@@ -42,6 +42,42 @@ namespace bgonav::dwa
         has_previous_ = false;
     }
 
+    std::size_t DwaController::sampleWindow(const UavState &state, const std::vector<PerceivedObstacle> &movers,
+                                            const VelocityWindow &window)
+    {
+        const int nv = window.vMax > window.vMin ? config_.v_samples : 1;
+        const int nw = window.wMax > window.wMin ? config_.w_samples : 1;
+        bool zeroSampled = window.wMin > 0.0 || window.wMax < 0.0;
+        std::size_t candidates = 0;
+        auto evaluate = [&](double v, double w) {
+            ++candidates;
+            if (!generator_.generate(state, v, w, movers, scratch_))
+                return;
+            sample_v_.push_back(v);
+            sample_w_.push_back(w);
+            for (std::size_t c = 0; c < critics_.size(); ++c)
+                raw_[c].push_back(critics_[c]->scoreTrajectory(scratch_));
+        };
+        for (int i = 0; i < nv; ++i)
+        {
+            const double v = sampleAt(window.vMin, window.vMax, nv, i);
+            for (int j = 0; j < nw; ++j)
+            {
+                const double w = sampleAt(window.wMin, window.wMax, nw, j);
+                zeroSampled = zeroSampled || w == 0.0;
+                evaluate(v, w);
+            }
+            if (!zeroSampled)
+                evaluate(v, 0.0);  // flying straight is always a candidate when the window allows it
+        }
+        // The previous step's choice, if still inside the window: continuing a plan that was admissible keeps
+        // the safe-stop condition recursively feasible even though the grid of samples moves with the state.
+        if (has_previous_ && previous_v_ >= window.vMin && previous_v_ <= window.vMax && previous_w_ >= window.wMin &&
+            previous_w_ <= window.wMax)
+            evaluate(previous_v_, previous_w_);
+        return candidates;
+    }
+
     ControlOutput DwaController::step(const UavState &state, const std::vector<PerceivedObstacle> &movers)
     {
         const Eigen::Vector2d position = state.position();
@@ -91,54 +127,36 @@ namespace bgonav::dwa
 
         const double v0 = std::clamp(state.v, 0.0, config_.max_speed);
         const double w0 = std::clamp(state.w, -config_.max_yaw_rate, config_.max_yaw_rate);
-        VelocityWindow window = governor_.limitWindow(computeWindow(config_, v0, w0), danger.zone, v0);
+        const VelocityWindow reachable = computeWindow(config_, v0, w0);
+        // Stopping in front of a mover that keeps closing in only waits for the hit: evade instead.
+        const bool evadeNow = danger.zone == DangerZone::Extreme && danger.closing && config_.evade_closing;
+        VelocityWindow window = evadeNow ? reachable : governor_.limitWindow(reachable, danger.zone, v0);
         if (config_.goal_approach)
         {
             const double toGoal = (tracker_.keyPoints().back() - position).norm();
             const double stoppable = std::sqrt(2.0 * config_.max_accel * toGoal);
             window.vMax = std::min(window.vMax, std::max(window.vMin, stoppable));
         }
-
-        const int nv = window.vMax > window.vMin ? config_.v_samples : 1;
-        const int nw = window.wMax > window.wMin ? config_.w_samples : 1;
-        bool zeroSampled = window.wMin > 0.0 || window.wMax < 0.0;
         for (auto &r : raw_)
             r.clear();
         sample_v_.clear();
         sample_w_.clear();
-        std::size_t candidates = 0;
-        auto evaluate = [&](double v, double w) {
-            ++candidates;
-            if (!generator_.generate(state, v, w, movers, scratch_))
-                return;
-            sample_v_.push_back(v);
-            sample_w_.push_back(w);
-            for (std::size_t c = 0; c < critics_.size(); ++c)
-                raw_[c].push_back(critics_[c]->scoreTrajectory(scratch_));
-        };
-        for (int i = 0; i < nv; ++i)
+        std::size_t candidates = sampleWindow(state, movers, window);
+        bool evasive = evadeNow;
+        if (sample_v_.empty() && danger.zone != DangerZone::Safe && !evadeNow)
         {
-            const double v = sampleAt(window.vMin, window.vMax, nv, i);
-            for (int j = 0; j < nw; ++j)
-            {
-                const double w = sampleAt(window.wMin, window.wMax, nw, j);
-                zeroSampled = zeroSampled || w == 0.0;
-                evaluate(v, w);
-            }
-            if (!zeroSampled)
-                evaluate(v, 0.0);  // flying straight is always a candidate when the window allows it
+            // Slowing down or stopping is itself predicted to end in a collision (a mover closing in):
+            // search the whole reachable window instead, i.e. evade.
+            window = reachable;
+            candidates += sampleWindow(state, movers, window);
+            evasive = !sample_v_.empty();
         }
-
-        // The previous step's choice, if still inside the window: continuing a plan that was admissible keeps
-        // the safe-stop condition recursively feasible even though the grid of samples moves with the state.
-        if (has_previous_ && previous_v_ >= window.vMin && previous_v_ <= window.vMax && previous_w_ >= window.wMin &&
-            previous_w_ <= window.wMax)
-            evaluate(previous_v_, previous_w_);
 
         ControlOutput out;
         out.zone = danger.zone;
         out.nearestMoverDistance = danger.distance;
-        out.stopped = danger.zone == DangerZone::Extreme;
+        out.stopped = danger.zone == DangerZone::Extreme && !evasive;
+        out.evasive = evasive;
         out.replanned = replanned;
         out.candidates = candidates;
         out.admissible = sample_v_.size();

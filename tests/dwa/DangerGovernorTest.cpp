@@ -1,3 +1,5 @@
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "bgonav/dwa/Config.h"
@@ -66,4 +68,15 @@ TEST(DangerGovernor, ControllableZoneHalvesTheSpeedAndExtremeZoneStops)
     EXPECT_DOUBLE_EQ(w.vMax, 0.0);
     w = g.limitWindow(horizon, DangerZone::Safe, 1.0);
     EXPECT_DOUBLE_EQ(w.vMax, 1.6);
+}
+
+TEST(DangerGovernor, ClosingTellsApproachingFromReceding)
+{
+    const Config c = makePreset("ea-dwa");
+    DangerGovernor g(c);
+    const UavState s{0, 0, 0, 1.0, 0};
+    EXPECT_TRUE(g.assess(s, {PerceivedObstacle{{3.0, 0.0}, {0.5, 0.5}, {-0.5, 0.0}}}).closing);
+    EXPECT_TRUE(g.assess(s, {PerceivedObstacle{{3.0, 0.0}, {0.5, 0.5}, {0.5, 0.0}}}).closing);   // UAV faster
+    EXPECT_FALSE(g.assess(s, {PerceivedObstacle{{3.0, 0.0}, {0.5, 0.5}, {1.5, 0.0}}}).closing);
+    EXPECT_FALSE(g.assess(UavState{0, 0, M_PI, 1.0, 0}, {PerceivedObstacle{{3.0, 0.0}, {0.5, 0.5}, {0, 0}}}).closing);
 }

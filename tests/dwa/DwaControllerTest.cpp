@@ -93,10 +93,11 @@ TEST(DwaController, ExtremeZoneStopsAndRetargetsTheNextKeyPoint)
     DwaController controller(c, free);
     controller.setKeyPoints({{0, 0}, {6, 0}, {6, 6}, {12, 6}});
     const UavState s{0, 0, 0, 1.0, 0.0};
-    const PerceivedObstacle mover{{3.0, 0.0}, {0.5, 0.5}, {-0.5, 0.0}};  // d = 1.5 <= r2
+    const PerceivedObstacle mover{{3.0, 0.0}, {0.5, 0.5}, {1.2, 0.0}};  // d = 1.5 <= r2, moving away
     ControlOutput out = controller.step(s, {mover});
     EXPECT_EQ(out.zone, DangerZone::Extreme);
     EXPECT_TRUE(out.stopped);
+    EXPECT_FALSE(out.evasive);
     EXPECT_TRUE(out.replanned);
     EXPECT_EQ(out.subGoalIndex, 2u);
     EXPECT_DOUBLE_EQ(out.v, 1.0 - c.max_accel * c.dt);
@@ -114,7 +115,7 @@ TEST(DwaController, ReplanKeepsTheSubGoalWhenTheWayToTheNextIsBlocked)
     BoxClearance world({{2.0, 2.0, 4.0, 4.0}});  // between the UAV and (6, 6)
     DwaController controller(c, world);
     controller.setKeyPoints({{0, 0}, {6, 0}, {6, 6}});
-    const PerceivedObstacle mover{{3.0, -0.2}, {0.5, 0.5}, {0.0, 0.0}};
+    const PerceivedObstacle mover{{3.0, -0.2}, {0.5, 0.5}, {1.5, 0.0}};  // receding: stop, not evade
     const ControlOutput out = controller.step(UavState{0, 0, 0, 1.0, 0.0}, {mover});
     EXPECT_TRUE(out.stopped);
     EXPECT_FALSE(out.replanned);
@@ -224,5 +225,35 @@ TEST(DwaController, EveryCommandRespectsTheLimitsInAClosedLoop)
         s.heading += out.w * c.dt;
         s.v = out.v;
         s.w = out.w;
+    }
+}
+
+TEST(DwaController, ExtremeZoneEvadesAMoverClosingIn)
+{
+    const Config c = makePreset("ea-dwa");
+    BoxClearance free;
+    DwaController controller(c, free);
+    controller.setKeyPoints({{0, 0}, {20, 0}});
+    const UavState s{0, 0, 0, 1.0, 0.0};
+    // Coming from the left side at 1 m/s, d = 1.5 <= r2.
+    const PerceivedObstacle mover{{0.0, 2.5}, {0.5, 0.5}, {0.0, -1.0}};
+    ControlOutput out = controller.step(s, {mover});
+    EXPECT_EQ(out.zone, DangerZone::Extreme);
+    EXPECT_TRUE(out.evasive);
+    EXPECT_FALSE(out.stopped);
+    EXPECT_GT(out.window.vMax, 0.0);
+    ASSERT_GT(out.admissible, 0u);
+    for (std::size_t k = 1; k < out.chosen.poses.size(); ++k)
+        EXPECT_GT(test::discToMoverBox(out.chosen.poses[k].x, out.chosen.poses[k].y, c.radius, mover, k * 0.1), 0.0);
+    // With evasion switched off the rule is the thesis's literal stop.
+    Config literal = c;
+    setParameter(literal, "evade_closing", 0.0);
+    DwaController stopper(literal, free);
+    stopper.setKeyPoints({{0, 0}, {20, 0}});
+    out = stopper.step(s, {mover});
+    EXPECT_NE(out.stopped, out.evasive);  // stops, unless stopping itself is predicted to be hit
+    if (out.stopped)
+    {
+        EXPECT_DOUBLE_EQ(out.window.vMax, 0.0);
     }
 }

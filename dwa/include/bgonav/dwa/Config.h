@@ -90,6 +90,9 @@ namespace bgonav::dwa
         /** \brief In the extreme zone, re-target the sub-goal to the next key point when the straight
             segment to it is statically clear (the "replan toward the next waypoint"). */
         bool replan_advance{true};
+        /** \brief In the extreme zone, do not stop while the nearest mover is closing in (the stop would
+            only wait for the hit); search the whole reachable window instead. */
+        bool evade_closing{true};
 
         // Sub-goals
         double reach_radius{1.0};    ///< m, switch to the next key point within this distance

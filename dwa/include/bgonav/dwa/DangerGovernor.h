@@ -14,6 +14,9 @@ namespace bgonav::dwa
         DangerZone zone{DangerZone::Safe};
         double distance{std::numeric_limits<double>::infinity()};  ///< to the nearest mover, surface to surface
         std::size_t nearest{0};  ///< index of the nearest mover (valid when distance is finite)
+        /** \brief The nearest mover is closing in: its distance to the UAV, both moving on (the UAV at its
+            current velocity), shrinks over the next control period. */
+        bool closing{false};
     };
 
     /** \brief The dual danger ranges (thesis 4.3.2), applied outside the critics like Nav2's collision

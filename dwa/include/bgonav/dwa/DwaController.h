@@ -14,7 +14,10 @@ namespace bgonav::dwa
         window (period or horizon); v_samples x w_samples targets (+ an exact w = 0 when the window
         crosses it, + the previous step's choice when still inside the window); rollouts that collide are discarded; each critic's raw scores are normalised over
         the admissible set and the weighted sum is maximised (ties: the first sample in v-major order).
-        No admissible candidate: brake at brake_decel. Extreme zone: stop (brake) and, when replan_advance
+        When the governor's slowed or stopped window has no admissible candidate (a mover would hit the
+        slowing UAV), the whole reachable window is searched instead (evasive). No admissible candidate at
+        all: brake at brake_decel. Extreme zone with the mover closing in (evade_closing): evasive at once.
+        Extreme zone otherwise: stop (brake) and, when replan_advance
         is on and the straight segment to the next key point keeps clearance > radius, re-target the
         sub-goal to it (once per entry into the zone). */
     class DwaController : public LocalPlanner
@@ -29,6 +32,11 @@ namespace bgonav::dwa
         const std::vector<std::unique_ptr<TrajectoryCritic>> &critics() const { return critics_; }
 
     private:
+        /** \brief Rolls out and scores the window's samples, appending the admissible ones; returns how
+            many were sampled. */
+        std::size_t sampleWindow(const UavState &state, const std::vector<PerceivedObstacle> &movers,
+                                 const VelocityWindow &window);
+
         TrajectoryGenerator generator_;
         DangerGovernor governor_;
         std::vector<std::unique_ptr<TrajectoryCritic>> critics_;

@@ -86,6 +86,7 @@ namespace bgonav::dwa
         double nearestMoverDistance{0.0};  ///< surface-to-surface; +inf without movers
         bool stopped{false};       ///< extreme danger zone: commanded a stop
         bool replanned{false};     ///< extreme danger zone: the sub-goal was re-targeted this step
+        bool evasive{false};       ///< danger zone, but slowing/stopping was predicted to collide: full window searched
         bool noAdmissible{false};  ///< every candidate collided within the horizon: braking
         bool goalReached{false};   ///< within goal_tolerance of the last key point: braking
 
