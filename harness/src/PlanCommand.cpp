@@ -1,0 +1,180 @@
+// `bgonav plan`: global planning runs on a scenario, with a summary line per run, JSON and SVG output.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "bgonav/harness/Commands.h"
+#include "bgonav/harness/JsonOutput.h"
+#include "bgonav/harness/PlanRunner.h"
+#include "bgonav/harness/SvgWriter.h"
+#include "bgonav/world/Errors.h"
+#include "bgonav/world/Scenario.h"
+
+namespace
+{
+    struct PlanOptions
+    {
+        std::string scenarioFile;
+        std::string planner;
+        int runs{1};
+        long long seed{42};
+        double timeLimit{5.0};
+        std::string jsonFile;
+        std::string svgFile;
+        int svgRun{0};
+        std::vector<std::string> params;
+        bool quiet{false};
+    };
+
+    std::string format(const char *pattern, double value)
+    {
+        char buffer[64];
+        std::snprintf(buffer, sizeof buffer, pattern, value);
+        return buffer;
+    }
+
+    /** "5 s", "0.5 s", "250 ms": the time limit as the user typed it, roughly. */
+    std::string describeSeconds(double seconds)
+    {
+        return seconds >= 1.0 ? format("%g s", seconds) : format("%g ms", seconds * 1000.0);
+    }
+
+    bgonav::ParamMap parseParams(const std::vector<std::string> &items)
+    {
+        bgonav::ParamMap params;
+        for (const auto &item : items)
+        {
+            const auto equals = item.find('=');
+            if (equals == std::string::npos || equals == 0)
+                throw bgonav::InputError("", "--param " + item, "expected key=value, e.g. --param range=2");
+            params[item.substr(0, equals)] = item.substr(equals + 1);
+        }
+        return params;
+    }
+
+    std::string runLine(std::size_t index, const bgonav::PlanResult &r)
+    {
+        std::string line = "run " + std::to_string(index) + " seed " + std::to_string(r.seed) + ": ";
+        if (r.solved)
+        {
+            line += "solved in " + format("%.3f", r.solveTime * 1000.0) + " ms, length " + format("%.1f", r.length) +
+                    " m, " + std::to_string(r.vertices) + " vertices, turn " + format("%.1f", r.turnDegrees) + " deg";
+            if (!r.pathValid)
+                line += " (WARNING: the path fails the exact collision check)";
+        }
+        else
+            line += "no path (" + r.statusText + ") after " + format("%.3f", r.solveTime * 1000.0) + " ms, " +
+                    std::to_string(r.vertices) + " vertices";
+        return line;
+    }
+
+    void writeSvg(const std::string &file, const bgonav::Scenario &scenario, const bgonav::PlanRequest &request,
+                  const bgonav::PlanResult &shown, std::size_t shownIndex)
+    {
+        bgonav::SvgWriter svg(scenario.bounds);
+        bgonav::drawScenario(svg, scenario);
+        std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> startTree, goalTree;
+        for (const auto &edge : shown.tree)
+            (edge.tag == 2 ? goalTree : startTree).emplace_back(edge.from, edge.to);
+        svg.addSegments(startTree, {"#6baed6", 0.7});
+        svg.addSegments(goalTree, {"#fd8d3c", 0.7});
+        svg.addPolyline(shown.path, {"#08306b", 2.5});
+        drawStartGoal(svg, request.start.value_or(scenario.start), request.goal.value_or(scenario.goal));
+        svg.addCaption(request.planner + " on " + scenario.file + ", run " + std::to_string(shownIndex) + " (seed " +
+                       std::to_string(shown.seed) + ")");
+        svg.addCaption(shown.solved ? "length " + format("%.1f", shown.length) + " m, " +
+                                          std::to_string(shown.vertices) + " vertices, turn " +
+                                          format("%.1f", shown.turnDegrees) + " deg"
+                                    : "no path: " + shown.statusText);
+        svg.write(file);
+    }
+
+    void runPlan(const PlanOptions &options)
+    {
+        const bgonav::Scenario scenario = bgonav::loadScenario(options.scenarioFile);
+        const bgonav::PlannerSettings settings = bgonav::readPlannerSettings(options.scenarioFile);
+
+        bgonav::PlanRequest request;
+        request.planner = !options.planner.empty() ? options.planner : settings.name.value_or("bgo-rrt-connect");
+        request.defaults = settings.params;
+        request.defaultsSource = options.scenarioFile;
+        request.params = parseParams(options.params);
+        request.timeLimit = options.timeLimit;
+        if (options.seed < 1 || options.seed + options.runs - 1 > 0xffffffffLL)
+            throw bgonav::InputError("", "--seed", "must be between 1 and 4294967295 for every run");
+        if (!options.svgFile.empty() && (options.svgRun < 0 || options.svgRun >= options.runs))
+            throw bgonav::InputError("", "--svg-run", "must name one of the runs, 0 to " +
+                                                          std::to_string(options.runs - 1));
+
+        const bgonav::PlanRunner runner(scenario);
+        std::vector<bgonav::PlanResult> results;
+        for (int i = 0; i < options.runs; ++i)
+        {
+            request.keepTree = !options.svgFile.empty() && i == options.svgRun;
+            results.push_back(runner.run(request, std::uint32_t(options.seed + i)));
+            if (!options.quiet)
+                std::cout << runLine(std::size_t(i), results.back()) << std::endl;
+            if (!request.keepTree)
+                results.back().tree.clear();
+        }
+
+        const bgonav::PlanSummary summary = bgonav::summarize(results);
+        std::cout << request.planner << " on " << scenario.file << ": " << summary.solved << "/" << summary.runs
+                  << " solved";
+        if (summary.solved > 0)
+            std::cout << "; median time " << format("%.3f", summary.medianTime * 1000.0) << " ms, length "
+                      << format("%.1f", summary.medianLength) << " m, " << format("%.0f", summary.medianVertices)
+                      << " vertices, turn " << format("%.1f", summary.medianTurnDegrees) << " deg";
+        std::cout << std::endl;
+
+        if (!options.jsonFile.empty())
+            bgonav::writeJsonFile(options.jsonFile, bgonav::planReportJson(scenario, request, results));
+        if (!options.svgFile.empty())
+            writeSvg(options.svgFile, scenario, request, results[std::size_t(options.svgRun)],
+                     std::size_t(options.svgRun));
+
+        if (summary.solved == 0)
+        {
+            bool allTimedOut = true;
+            for (const auto &r : results)
+                allTimedOut = allTimedOut && (r.status == ompl::base::PlannerStatus::TIMEOUT ||
+                                              r.status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION);
+            std::cerr << "bgonav: error: " << scenario.file << ": no path found"
+                      << (allTimedOut ? " within the time limit of " + describeSeconds(options.timeLimit)
+                                      : " (planner status: " + results.front().statusText + ")")
+                      << (options.runs > 1 ? " in any of " + std::to_string(options.runs) + " runs" : std::string())
+                      << std::endl;
+            throw CLI::RuntimeError(1);
+        }
+    }
+}  // namespace
+
+void bgonav::addPlanCommand(CLI::App &app)
+{
+    auto options = std::make_shared<PlanOptions>();
+    auto *command = app.add_subcommand("plan", "Plan a global path on a scenario, optionally several runs");
+    command->add_option("scenario", options->scenarioFile, "Scenario YAML file (see maps/README.md)")->required();
+    command->add_option("-p,--planner", options->planner,
+                        "Planner: bgo-rrt, bgo-rrt-connect, rrt, rrt-connect, rrt-star, prm, ... "
+                        "(default: the scenario's planner.name, else bgo-rrt-connect)");
+    command->add_option("-n,--runs", options->runs, "Number of runs")->capture_default_str()->check(
+        CLI::Range(1, 1000000));
+    command->add_option("-s,--seed", options->seed, "OMPL seed of the first run; run i uses seed+i")
+        ->capture_default_str();
+    command->add_option("-t,--time-limit", options->timeLimit, "Seconds of planning per run")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    command->add_option("--json", options->jsonFile, "Write every run (path, status, figures) as JSON");
+    command->add_option("--svg", options->svgFile, "Draw the map, the planner's tree and the path as SVG");
+    command->add_option("--svg-run", options->svgRun, "Which run the SVG shows")->capture_default_str();
+    command->add_option("--param", options->params,
+                        "Planner parameter key=value (repeatable); overrides the scenario's planner: block")
+        ->take_all()
+        ->expected(1);
+    command->add_flag("-q,--quiet", options->quiet, "Print only the summary line");
+    command->callback([options] { runPlan(*options); });
+}

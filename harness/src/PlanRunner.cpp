@@ -1,0 +1,297 @@
+#include "bgonav/harness/PlanRunner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <yaml-cpp/yaml.h>
+
+#include "bgonav/harness/OmplPathAdapter.h"
+#include "bgonav/ompl_plugins/PlannerRegistry.h"
+#include "bgonav/ompl_plugins/WorldValidity.h"
+#include "bgonav/world/Errors.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    bool parsesAsNumber(const std::string &text)
+    {
+        if (text.empty())
+            return false;
+        try
+        {
+            std::size_t used = 0;
+            std::stod(text, &used);
+            return used == text.size();
+        }
+        catch (const std::exception &)
+        {
+            return false;
+        }
+    }
+
+    std::string joinNames(const std::vector<std::string> &names)
+    {
+        std::string out;
+        for (const auto &name : names)
+            out += (out.empty() ? "" : ", ") + name;
+        return out;
+    }
+
+    /** OMPL's own string conversion accepts "3abc" as 3 and "2.5" for an int; a value that does not read as a
+        number where the parameter holds a number is refused here instead. */
+    void applyParam(ob::Planner &planner, const std::string &key, const std::string &value, bool mustExist,
+                    const std::string &file, const std::string &field)
+    {
+        auto &params = planner.params();
+        if (!params.hasParam(key))
+        {
+            if (!mustExist)
+                return;
+            std::vector<std::string> names;
+            params.getParamNames(names);
+            throw bgonav::InputError(file, field,
+                                     "planner '" + planner.getName() + "' has no parameter '" + key +
+                                         "'; its parameters are: " + joinNames(names));
+        }
+        const std::string current = params[key].getValue();
+        if (parsesAsNumber(current) && !parsesAsNumber(value))
+            throw bgonav::InputError(file, field, "expected a number, got '" + value + "'");
+        bool accepted = false;
+        std::string why;
+        try
+        {
+            accepted = params.setParam(key, value);
+        }
+        catch (const std::exception &e)
+        {
+            why = e.what();
+        }
+        if (!accepted)
+            throw bgonav::InputError(file, field,
+                                     "planner '" + planner.getName() + "' refused the value '" + value + "'" +
+                                         (why.empty() ? std::string() : ": " + why));
+    }
+
+    /** OMPL seeds every RNG from one process-wide seed generator. Reseeding it (which OMPL allows but reports
+        as an error once RNGs exist) and then creating every RNG-owning object afresh makes a run depend only on
+        its seed. */
+    void seedOmpl(std::uint32_t seed)
+    {
+        const auto level = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        ompl::RNG::setSeed(seed);
+        ompl::msg::setLogLevel(level);
+    }
+
+    double median(std::vector<double> values)
+    {
+        if (values.empty())
+            return std::numeric_limits<double>::quiet_NaN();
+        std::sort(values.begin(), values.end());
+        const std::size_t n = values.size();
+        return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+    }
+
+    double mean(const std::vector<double> &values)
+    {
+        if (values.empty())
+            return std::numeric_limits<double>::quiet_NaN();
+        return std::accumulate(values.begin(), values.end(), 0.0) / double(values.size());
+    }
+}  // namespace
+
+bgonav::PlannerSettings bgonav::readPlannerSettings(const std::string &scenarioFile)
+{
+    YAML::Node root;
+    try
+    {
+        root = YAML::LoadFile(scenarioFile);
+    }
+    catch (const YAML::BadFile &)
+    {
+        throw InputError(scenarioFile, "", "cannot open the file");
+    }
+    catch (const YAML::Exception &e)
+    {
+        throw InputError(scenarioFile, "", std::string("malformed YAML: ") + e.what());
+    }
+    PlannerSettings settings;
+    const YAML::Node block = root.IsMap() ? root["planner"] : YAML::Node();
+    if (!block || block.IsNull())
+        return settings;
+    if (!block.IsMap())
+        throw InputError(scenarioFile, "planner", "expected a map such as {name: bgo-rrt, range: 2}");
+    for (const auto &entry : block)
+    {
+        const std::string key = entry.first.as<std::string>();
+        if (!entry.second.IsScalar())
+            throw InputError(scenarioFile, "planner." + key, "expected a single value");
+        const std::string value = entry.second.as<std::string>();
+        if (key == "name")
+            settings.name = value;
+        else
+            settings.params[key] = value;
+    }
+    return settings;
+}
+
+bgonav::PlanRunner::PlanRunner(Scenario scenario)
+  : scenario_(std::move(scenario)), world_(std::make_shared<const World>(scenario_.makeWorld()))
+{
+}
+
+bgonav::PlanRunner::PlanRunner(Scenario scenario, std::shared_ptr<const World> world)
+  : scenario_(std::move(scenario)), world_(std::move(world))
+{
+    if (!world_)
+        throw std::invalid_argument("PlanRunner: world is null");
+}
+
+bgonav::PlanResult bgonav::PlanRunner::run(const PlanRequest &request, std::uint32_t seed) const
+{
+    if (seed == 0)
+        throw InputError("", "seed", "must be at least 1 (OMPL cannot use seed 0)");
+    if (!(request.timeLimit > 0.0) || !std::isfinite(request.timeLimit))
+        throw InputError("", "time limit", "must be a positive number of seconds");
+
+    seedOmpl(seed);
+
+    const int dimension = scenario_.dimension;
+    auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
+    ob::RealVectorBounds bounds(dimension);
+    for (int i = 0; i < dimension; ++i)
+    {
+        bounds.setLow(i, scenario_.bounds.min[i]);
+        bounds.setHigh(i, scenario_.bounds.max[i]);
+    }
+    space->setBounds(bounds);
+
+    og::SimpleSetup setup(space);
+    const ob::SpaceInformationPtr &si = setup.getSpaceInformation();
+    useWorld(si, world_, scenario_.planningRadius());
+
+    const Eigen::Vector3d start = request.start.value_or(scenario_.start);
+    const Eigen::Vector3d goal = request.goal.value_or(scenario_.goal);
+    ob::ScopedState<> startState(space), goalState(space);
+    for (int i = 0; i < dimension; ++i)
+    {
+        startState[i] = start[i];
+        goalState[i] = goal[i];
+    }
+    setup.setStartAndGoalStates(startState, goalState);
+
+    ob::PlannerPtr planner = allocatePlanner(request.planner, si);
+    if (!planner)
+        throw InputError("", "planner",
+                         "unknown planner '" + request.planner + "'; known planners: " + joinNames(plannerNames()));
+    for (const auto &[key, value] : request.defaults)
+        applyParam(*planner, key, value, false, request.defaultsSource, "planner." + key);
+    for (const auto &[key, value] : request.params)
+        applyParam(*planner, key, value, true, "", "--param " + key);
+    setup.setPlanner(planner);
+    setup.setup();
+
+    PlanResult result;
+    result.seed = seed;
+    planner->params().getParams(result.params);
+
+    const ob::PlannerStatus status = setup.solve(ob::timedPlannerTerminationCondition(request.timeLimit));
+    result.status = ob::PlannerStatus::StatusType(status);
+    result.statusText = status.asString();
+    result.solveTime = setup.getLastPlanComputationTime();
+    result.solved = result.status == ob::PlannerStatus::EXACT_SOLUTION && setup.haveExactSolutionPath();
+    if (result.solved)
+    {
+        result.path = pathPoints3(setup.getSolutionPath());
+        result.length = polylineLength(result.path);
+        result.turnDegrees = polylineTurnDegrees(result.path);
+        result.pathValid = !result.path.empty();
+        for (std::size_t i = 1; i < result.path.size() && result.pathValid; ++i)
+            result.pathValid = world_->isSegmentFree(result.path[i - 1], result.path[i], scenario_.planningRadius());
+    }
+
+    ob::PlannerData data(si);
+    setup.getPlannerData(data);
+    result.vertices = data.numVertices();
+    result.edges = data.numEdges();
+    if (request.keepTree)
+    {
+        result.tree.reserve(result.edges);
+        std::vector<unsigned int> targets;
+        for (unsigned int i = 0; i < data.numVertices(); ++i)
+        {
+            const ob::PlannerDataVertex &from = data.getVertex(i);
+            targets.clear();
+            data.getEdges(i, targets);
+            for (unsigned int j : targets)
+                result.tree.push_back({statePosition(*space, from.getState()),
+                                       statePosition(*space, data.getVertex(j).getState()), from.getTag()});
+        }
+    }
+    return result;
+}
+
+bgonav::PlanSummary bgonav::summarize(const std::vector<PlanResult> &results)
+{
+    PlanSummary summary;
+    summary.runs = results.size();
+    std::vector<double> times, lengths, vertices, turns;
+    for (const auto &r : results)
+    {
+        if (!r.solved)
+            continue;
+        ++summary.solved;
+        times.push_back(r.solveTime);
+        lengths.push_back(r.length);
+        vertices.push_back(double(r.vertices));
+        turns.push_back(r.turnDegrees);
+    }
+    summary.medianTime = median(times);
+    summary.meanTime = mean(times);
+    summary.medianLength = median(lengths);
+    summary.meanLength = mean(lengths);
+    summary.medianVertices = median(vertices);
+    summary.meanVertices = mean(vertices);
+    summary.medianTurnDegrees = median(turns);
+    summary.meanTurnDegrees = mean(turns);
+    return summary;
+}
+
+double bgonav::polylineLength(const std::vector<Eigen::Vector3d> &points)
+{
+    double length = 0.0;
+    for (std::size_t i = 1; i < points.size(); ++i)
+        length += (points[i] - points[i - 1]).norm();
+    return length;
+}
+
+double bgonav::polylineTurnDegrees(const std::vector<Eigen::Vector3d> &points)
+{
+    double total = 0.0;
+    Eigen::Vector3d previous = Eigen::Vector3d::Zero();
+    bool havePrevious = false;
+    for (std::size_t i = 1; i < points.size(); ++i)
+    {
+        const Eigen::Vector3d direction = points[i] - points[i - 1];
+        if (direction.norm() < 1e-12)
+            continue;
+        if (havePrevious)
+            total += std::atan2(previous.cross(direction).norm(), previous.dot(direction));
+        previous = direction;
+        havePrevious = true;
+    }
+    return total * 180.0 / M_PI;
+}
