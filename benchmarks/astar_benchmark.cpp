@@ -7,7 +7,9 @@
 //   grid - a direct occupancy-array lookup (cheap; the search's own overhead dominates),
 //   fcl  - bgonav::World (FCL boxes from mergeOccupiedCells; what a real run pays per check).
 //
-// usage: astar_benchmark [map.map [map.scen [problems]]]   (defaults: random512-10-0, 100 problems)
+// usage: astar_benchmark [map.map [map.scen [problems [grid|fcl|both [fcl_problems]]]]]
+//        defaults: random512-10-0, its 100 problems of the largest buckets on the grid back-end and the
+//        first 10 of them on the fcl back-end (an FCL check costs microseconds: 100 would take ~40 min).
 
 #include <algorithm>
 #include <chrono>
@@ -297,11 +299,14 @@ namespace
 
 int main(int argc, char **argv)
 {
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const std::string data = BGONAV_SHARED_DATA_DIR;
     const std::string mapFile = argc > 1 ? argv[1] : data + "/movingai/random/random512-10-0.map";
     const std::string scenFile = argc > 2 ? argv[2] : mapFile + ".scen";
     const std::size_t count = argc > 3 ? std::stoul(argv[3]) : 100;
+    const std::string backends = argc > 4 ? argv[4] : "both";
+    const std::size_t fclCount = argc > 5 ? std::stoul(argv[5]) : 10;
 
     const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(mapFile, 1.0);
     const std::vector<Problem> problems = loadProblems(scenFile, grid, count);
@@ -314,6 +319,8 @@ int main(int argc, char **argv)
                 "expanded/s", "median ms", "mean ms", "optimal");
     for (const std::string backend : {"grid", "fcl"})
     {
+        if (backends != "both" && backends != backend)
+            continue;
         auto space = std::make_shared<ob::RealVectorStateSpace>(2);
         space->setBounds(0.0, double(std::max(grid.width, grid.height)));
         ob::RealVectorBounds b(2);
@@ -346,8 +353,10 @@ int main(int argc, char **argv)
             int optimal{0};
         } ours, textbook;
         int sameLength = 0;
-        for (const Problem &p : problems)
+        const std::size_t n = backend == "fcl" ? std::min(fclCount, problems.size()) : problems.size();
+        for (std::size_t i = 0; i < n; ++i)
         {
+            const Problem &p = problems[i];
             const Outcome a = ourAStar(planner, si, p);
             const Outcome t = textbookAStar(si, p, grid.width, grid.height);
             for (auto pair : {std::make_pair(&ours, &a), std::make_pair(&textbook, &t)})
@@ -363,8 +372,8 @@ int main(int argc, char **argv)
             std::printf("%-8s %-10s %14llu %10.3f %14.0f %12.3f %12.3f %6d/%zu\n", backend.c_str(), row.first,
                         static_cast<unsigned long long>(row.second->expanded), row.second->seconds,
                         row.second->expanded / row.second->seconds, 1e3 * median(row.second->times),
-                        1e3 * row.second->seconds / problems.size(), row.second->optimal, problems.size());
-        std::printf("%-8s same length in %d/%zu problems\n", backend.c_str(), sameLength, problems.size());
+                        1e3 * row.second->seconds / n, row.second->optimal, n);
+        std::printf("%-8s same length in %d/%zu problems\n", backend.c_str(), sameLength, n);
     }
     return 0;
 }
