@@ -1,0 +1,361 @@
+#include "bgonav/harness/SimConfig.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "bgonav/harness/SweptCollision.h"
+#include "bgonav/world/Errors.h"
+
+namespace bgonav::harness
+{
+    namespace
+    {
+        struct Reader
+        {
+            std::string file;
+
+            double number(const YAML::Node &node, const std::string &field) const
+            {
+                double value = 0.0;
+                try
+                {
+                    value = node.as<double>();
+                }
+                catch (const YAML::Exception &)
+                {
+                    throw InputError(file, field, "expected a number");
+                }
+                if (!std::isfinite(value))
+                    throw InputError(file, field, "expected a finite number");
+                return value;
+            }
+
+            double positive(const YAML::Node &node, const std::string &field) const
+            {
+                const double value = number(node, field);
+                if (!(value > 0.0))
+                    throw InputError(file, field, "expected a number > 0, got " + text(node));
+                return value;
+            }
+
+            double nonNegative(const YAML::Node &node, const std::string &field) const
+            {
+                const double value = number(node, field);
+                if (value < 0.0)
+                    throw InputError(file, field, "expected a number >= 0, got " + text(node));
+                return value;
+            }
+
+            bool boolean(const YAML::Node &node, const std::string &field) const
+            {
+                try
+                {
+                    return node.as<bool>();
+                }
+                catch (const YAML::Exception &)
+                {
+                    throw InputError(file, field, "expected true or false");
+                }
+            }
+
+            Eigen::Vector2d pair(const YAML::Node &node, const std::string &field) const
+            {
+                if (!node.IsSequence() || node.size() != 2)
+                    throw InputError(file, field, "expected [x, y]");
+                return {number(node[0], field + "[0]"), number(node[1], field + "[1]")};
+            }
+
+            std::string text(const YAML::Node &node) const
+            {
+                if (node.IsScalar())
+                    return node.Scalar();
+                std::ostringstream s;
+                s << node;
+                return s.str();
+            }
+        };
+
+        void rejectUnknown(const Reader &r, const YAML::Node &block, const std::string &name,
+                           std::initializer_list<const char *> known)
+        {
+            for (const auto &kv : block)
+            {
+                const std::string key = kv.first.as<std::string>();
+                bool ok = false;
+                for (const char *k : known)
+                    ok = ok || key == k;
+                if (!ok)
+                    throw InputError(r.file, name + "." + key, "unknown key");
+            }
+        }
+
+        MovingObstacle readMover(const Reader &r, const YAML::Node &node, const std::string &field)
+        {
+            if (!node.IsMap())
+                throw InputError(r.file, field, "expected a map {size, from, to, speed, phase} or {size, from, heading, speed}");
+            rejectUnknown(r, node, field, {"size", "from", "to", "speed", "phase", "heading"});
+            MovingObstacle o;
+            if (!node["size"])
+                throw InputError(r.file, field + ".size", "missing");
+            o.size = r.pair(node["size"], field + ".size");
+            if (!(o.size.x() > 0.0 && o.size.y() > 0.0))
+                throw InputError(r.file, field + ".size", "both extents must be > 0");
+            if (!node["from"])
+                throw InputError(r.file, field + ".from", "missing");
+            o.from = r.pair(node["from"], field + ".from");
+            o.speed = node["speed"] ? r.nonNegative(node["speed"], field + ".speed") : 0.0;
+            if (node["to"] && node["heading"])
+                throw InputError(r.file, field, "give either `to` (back and forth) or `heading` (constant heading)");
+            if (node["heading"])
+            {
+                o.motion = MovingObstacle::Motion::ConstantHeading;
+                o.heading = r.number(node["heading"], field + ".heading");
+                o.to = o.from;
+            }
+            else
+            {
+                o.to = node["to"] ? r.pair(node["to"], field + ".to") : o.from;
+                if (o.speed > 0.0 && (o.to - o.from).norm() == 0.0)
+                    throw InputError(r.file, field + ".to",
+                                     "segment of zero length with a speed > 0 (give a distinct `to`, or speed 0)");
+            }
+            if (node["phase"])
+            {
+                o.phase = r.number(node["phase"], field + ".phase");
+                if (o.phase < 0.0 || o.phase >= 1.0)
+                    throw InputError(r.file, field + ".phase", "expected a fraction of the cycle in [0, 1)");
+            }
+            return o;
+        }
+
+        PinholeCamera readCamera(const Reader &r, const YAML::Node &node, SensorConfig &sensor)
+        {
+            const std::string f = "sensor.camera";
+            if (!node.IsMap())
+                throw InputError(r.file, f, "expected a map {fx, fy, cx, cy, width, height, ...}");
+            rejectUnknown(r, node, f,
+                          {"fx", "fy", "cx", "cy", "width", "height", "noise_px", "offset", "pitch_deg",
+                           "flight_height", "obstacle_height"});
+            PinholeCamera cam;
+            for (const char *k : {"fx", "fy", "cx", "cy", "width", "height"})
+                if (!node[k])
+                    throw InputError(r.file, f + "." + k, "missing");
+            cam.fx = r.positive(node["fx"], f + ".fx");
+            cam.fy = r.positive(node["fy"], f + ".fy");
+            const double width = r.positive(node["width"], f + ".width");
+            const double height = r.positive(node["height"], f + ".height");
+            if (width != std::floor(width) || height != std::floor(height))
+                throw InputError(r.file, f + ".width", "image size must be whole pixels");
+            cam.width = int(width);
+            cam.height = int(height);
+            cam.cx = r.number(node["cx"], f + ".cx");
+            cam.cy = r.number(node["cy"], f + ".cy");
+            if (node["noise_px"])
+                sensor.pixelNoise = r.nonNegative(node["noise_px"], f + ".noise_px");
+            if (node["offset"])
+            {
+                const YAML::Node o = node["offset"];
+                if (!o.IsSequence() || o.size() != 3)
+                    throw InputError(r.file, f + ".offset", "expected [x, y, z] in the body frame");
+                cam.offset = {r.number(o[0], f + ".offset"), r.number(o[1], f + ".offset"),
+                              r.number(o[2], f + ".offset")};
+            }
+            if (node["pitch_deg"])
+            {
+                const double pitch = r.number(node["pitch_deg"], f + ".pitch_deg");
+                if (std::abs(pitch) >= 90.0)
+                    throw InputError(r.file, f + ".pitch_deg", "expected a tilt in (-90, 90) degrees");
+                cam.pitch = pitch * M_PI / 180.0;
+            }
+            if (node["flight_height"])
+                cam.flightHeight = r.number(node["flight_height"], f + ".flight_height");
+            if (node["obstacle_height"])
+                cam.obstacleHeight = r.number(node["obstacle_height"], f + ".obstacle_height");
+            return cam;
+        }
+
+        std::vector<LocalSetting> readSettings(const Reader &r, const YAML::Node &block, const std::string &name,
+                                               std::string *preset)
+        {
+            std::vector<LocalSetting> out;
+            if (!block.IsMap())
+                throw InputError(r.file, name, "expected a map of key: value");
+            for (const auto &kv : block)
+            {
+                const std::string key = kv.first.as<std::string>();
+                if (!kv.second.IsScalar())
+                    throw InputError(r.file, name + "." + key, "expected a scalar value");
+                if (preset && key == "preset")
+                    *preset = kv.second.Scalar();
+                else
+                    out.emplace_back(key, kv.second.Scalar());
+            }
+            return out;
+        }
+
+        void applySetting(dwa::Config &config, const LocalSetting &s, const std::string &file,
+                          const std::string &block)
+        {
+            if (s.first == "dt")
+                throw InputError(file, block + ".dt", "the control period is the simulation's: set sim.dt");
+            try
+            {
+                std::string value = s.second;
+                if (value == "true")
+                    value = "1";
+                else if (value == "false")
+                    value = "0";
+                dwa::setParameter(config, s.first, value);
+            }
+            catch (const InputError &e)
+            {
+                throw InputError(file, block + "." + s.first, e.reason());
+            }
+        }
+    }  // namespace
+
+    double SimScenario::startHeading() const
+    {
+        if (scenario.startHeading)
+            return *scenario.startHeading;
+        return std::atan2(scenario.goal.y() - scenario.start.y(), scenario.goal.x() - scenario.start.x());
+    }
+
+    SimScenario loadSimScenario(const std::string &file)
+    {
+        SimScenario out;
+        out.scenario = loadScenario(file);
+        YAML::Node root;
+        try
+        {
+            root = YAML::LoadFile(file);
+        }
+        catch (const YAML::Exception &e)
+        {
+            throw InputError(file, "", std::string("cannot read YAML: ") + e.what());
+        }
+        const Reader r{file};
+
+        if (const YAML::Node uav = root["uav"])
+        {
+            if (!uav.IsMap())
+                throw InputError(file, "uav", "expected a map");
+            for (const char *key : {"radius", "max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel"})
+                if (uav[key])
+                {
+                    const std::string field = std::string("uav.") + key;
+                    const double value = r.number(uav[key], field);
+                    if (value < 0.0 || (value == 0.0 && std::string(key) != "radius"))
+                        throw InputError(file, field, std::string("expected a limit > 0, got ") + r.text(uav[key]));
+                    out.uavSettings.emplace_back(key, r.text(uav[key]));
+                }
+        }
+
+        if (const YAML::Node sim = root["sim"])
+        {
+            if (!sim.IsMap())
+                throw InputError(file, "sim", "expected a map");
+            rejectUnknown(r, sim, "sim",
+                          {"dt", "time_limit", "goal_tolerance", "stop_on_collision", "randomize_phase",
+                           "clearance_resolution"});
+            if (sim["dt"])
+                out.sim.dt = r.positive(sim["dt"], "sim.dt");
+            if (sim["time_limit"])
+                out.sim.timeLimit = r.positive(sim["time_limit"], "sim.time_limit");
+            if (sim["goal_tolerance"])
+                out.sim.goalTolerance = r.positive(sim["goal_tolerance"], "sim.goal_tolerance");
+            if (sim["stop_on_collision"])
+                out.sim.stopOnCollision = r.boolean(sim["stop_on_collision"], "sim.stop_on_collision");
+            if (sim["randomize_phase"])
+                out.sim.randomizePhase = r.boolean(sim["randomize_phase"], "sim.randomize_phase");
+            if (sim["clearance_resolution"])
+                out.sim.clearanceResolution = r.positive(sim["clearance_resolution"], "sim.clearance_resolution");
+        }
+
+        if (const YAML::Node sensor = root["sensor"])
+        {
+            if (!sensor.IsMap())
+                throw InputError(file, "sensor", "expected a map {range, camera}");
+            rejectUnknown(r, sensor, "sensor", {"range", "camera", "track_timeout"});
+            if (sensor["range"])
+                out.sensor.range = r.positive(sensor["range"], "sensor.range");
+            if (sensor["track_timeout"])
+                out.sensor.trackTimeout = r.positive(sensor["track_timeout"], "sensor.track_timeout");
+            if (sensor["camera"])
+                out.sensor.camera = readCamera(r, sensor["camera"], out.sensor);
+        }
+
+        if (const YAML::Node movers = root["dynamic_obstacles"])
+        {
+            if (!movers.IsSequence())
+                throw InputError(file, "dynamic_obstacles", "expected a list");
+            for (std::size_t i = 0; i < movers.size(); ++i)
+                out.movers.push_back(readMover(r, movers[i], "dynamic_obstacles[" + std::to_string(i) + "]"));
+        }
+
+        if (const YAML::Node local = root["local"])
+            out.localSettings = readSettings(r, local, "local", &out.preset);
+
+        // The start must not lie on a mover's track: whatever the phase, the run would begin in contact.
+        const Eigen::Vector2d start(out.scenario.start.x(), out.scenario.start.y());
+        for (std::size_t i = 0; i < out.movers.size(); ++i)
+        {
+            const MovingObstacle &o = out.movers[i];
+            const Eigen::Vector2d h = o.halfExtents();
+            const Eigen::Vector2d end = o.motion == MovingObstacle::Motion::BackAndForth ? o.to : o.from;
+            // Box swept along from -> end touches the start disc <=> segment (from - start, end - start)
+            // is within the radius of the box centred at the origin (Minkowski sum).
+            if (segmentRectangleDistance(o.from - start, end - start, -h, h) <= out.scenario.uavRadius)
+                throw InputError(file, "dynamic_obstacles[" + std::to_string(i) + "]",
+                                 "the start disc lies on this obstacle's track (the box swept along its segment)");
+        }
+
+        // Check the controller configuration once here, so that a bad `local:` key fails at load time.
+        makeLocalConfig(out);
+        return out;
+    }
+
+    dwa::Config makeLocalConfig(const SimScenario &s, const std::string &method,
+                                const std::vector<LocalSetting> &overrides)
+    {
+        const std::string file = s.scenario.file;
+        dwa::Config config;
+        const std::string preset = method.empty() ? s.preset : method;
+        try
+        {
+            config = dwa::makePreset(preset);
+        }
+        catch (const InputError &e)
+        {
+            throw InputError(method.empty() ? file : "", method.empty() ? "local.preset" : "--local", e.reason());
+        }
+        applySetting(config, {"radius", std::to_string(s.scenario.uavRadius)}, file, "uav");
+        for (const auto &kv : s.uavSettings)
+            applySetting(config, kv, file, "uav");
+        config.dt = s.sim.dt;  // set directly: applySetting reserves `dt` for the sim block
+        config.goal_tolerance = s.sim.goalTolerance;
+        for (const auto &kv : s.localSettings)
+            applySetting(config, kv, file, "local");
+        for (const auto &kv : overrides)
+            applySetting(config, kv, "", "--set");
+        try
+        {
+            dwa::validate(config, file);
+        }
+        catch (const InputError &e)
+        {
+            throw InputError(file, e.field().empty() ? "local" : "local." + e.field(), e.reason());
+        }
+        return config;
+    }
+
+    LocalSetting parseSetting(const std::string &text)
+    {
+        const auto eq = text.find('=');
+        if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+            throw InputError("", "--set", "expected key=value, got '" + text + "'");
+        return {text.substr(0, eq), text.substr(eq + 1)};
+    }
+}  // namespace bgonav::harness

@@ -1,0 +1,85 @@
+#include "bgonav/harness/SimRunner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+#include "bgonav/dwa/KeyPoints.h"
+#include "bgonav/dwa/LocalPlanner.h"
+#include "bgonav/harness/OmplPathAdapter.h"
+#include "bgonav/harness/Simulation.h"
+#include "bgonav/world/Errors.h"
+
+namespace bgonav::harness
+{
+    SimRunner::SimRunner(SimScenario scenario, SimRequest request)
+      : scenario_(std::move(scenario)), request_(std::move(request))
+    {
+        config_ = makeLocalConfig(scenario_, request_.local, request_.overrides);
+        world_ = std::make_shared<const World>(scenario_.scenario.makeWorld());
+        const Eigen::Vector3d extent = scenario_.scenario.bounds.size();
+        const double resolution = scenario_.sim.clearanceResolution > 0.0
+                                      ? scenario_.sim.clearanceResolution
+                                      : std::max(extent.x(), extent.y()) / 400.0;
+        field_ = std::make_unique<DistanceField2D>(*world_, resolution);
+        if (request_.global != "none")
+        {
+            planner_ = std::make_unique<PlanRunner>(scenario_.scenario, world_);
+            const PlannerSettings settings = readPlannerSettings(scenario_.scenario.file);
+            plannerDefaults_ = settings.params;
+        }
+        if (!(request_.globalTimeLimit > 0.0))
+            throw InputError("", "--global-time", "expected a time limit > 0");
+    }
+
+    SimRunner::~SimRunner() = default;
+
+    RunResult SimRunner::run(std::uint64_t seed)
+    {
+        const Eigen::Vector2d start(scenario_.scenario.start.x(), scenario_.scenario.start.y());
+        const Eigen::Vector2d goal(scenario_.scenario.goal.x(), scenario_.scenario.goal.y());
+        std::vector<Eigen::Vector2d> path;
+        double globalTime = 0.0;
+        if (planner_)
+        {
+            PlanRequest plan;
+            plan.planner = request_.global;
+            plan.defaults = plannerDefaults_;
+            plan.defaultsSource = scenario_.scenario.file;
+            plan.timeLimit = request_.globalTimeLimit;
+            const auto begin = std::chrono::steady_clock::now();
+            const PlanResult result = planner_->run(plan, std::uint32_t(std::max<std::uint64_t>(seed, 1)));
+            globalTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+            if (!result.solved)
+            {
+                RunResult failed;
+                failed.seed = seed;
+                failed.outcome = "no_global_path";
+                failed.globalComputeTime = globalTime;
+                failed.minStaticClearance = failed.minDynamicClearance = std::numeric_limits<double>::infinity();
+                return failed;
+            }
+            path = toPlanar(result.path);
+        }
+        else
+            path = {start, goal};
+
+        std::vector<Eigen::Vector2d> keyPoints;
+        if (planner_)
+        {
+            dwa::KeyPointOptions options;
+            options.safetyThreshold = config_.keypoint_safety;
+            options.angleTolerance = config_.keypoint_angle_tolerance;
+            options.checkStep = config_.keypoint_check_step;
+            keyPoints = dwa::extractKeyPoints(path, *field_, options);
+        }
+        else
+            keyPoints = {goal};
+
+        std::unique_ptr<dwa::LocalPlanner> controller = dwa::makeLocalPlanner(config_, *field_);
+        const Simulation simulation(scenario_, *world_);
+        RunResult result = simulation.run(*controller, path, keyPoints, seed);
+        result.globalComputeTime = globalTime;
+        return result;
+    }
+}  // namespace bgonav::harness

@@ -1,0 +1,217 @@
+#include "bgonav/harness/Simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "bgonav/harness/SensorModel.h"
+
+namespace bgonav::harness
+{
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+
+        double polylineLength(const std::vector<Eigen::Vector2d> &points)
+        {
+            double length = 0.0;
+            for (std::size_t i = 1; i < points.size(); ++i)
+                length += (points[i] - points[i - 1]).norm();
+            return length;
+        }
+
+        // Seeds of the run's independent random streams, derived from the run seed.
+        std::uint64_t streamSeed(std::uint64_t seed, std::uint64_t stream)
+        {
+            std::seed_seq seq{std::uint32_t(seed), std::uint32_t(seed >> 32), std::uint32_t(stream)};
+            std::uint64_t out[1];
+            std::uint32_t words[2];
+            seq.generate(words, words + 2);
+            out[0] = (std::uint64_t(words[0]) << 32) | words[1];
+            return out[0];
+        }
+
+        double clampMagnitude(double value, double limit) { return std::clamp(value, -limit, limit); }
+    }  // namespace
+
+    Simulation::Simulation(const SimScenario &scenario, const World &world) : scenario_(scenario), world_(world) {}
+
+    std::vector<MovingObstacle> Simulation::moversForSeed(std::uint64_t seed) const
+    {
+        std::vector<MovingObstacle> movers = scenario_.movers;
+        if (!scenario_.sim.randomizePhase)
+            return movers;
+        std::mt19937_64 rng(streamSeed(seed, 1));
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        for (MovingObstacle &o : movers)
+        {
+            const double shift = unit(rng);  // drawn for every obstacle so that indices keep their stream
+            if (o.motion == MovingObstacle::Motion::BackAndForth)
+                o.phase = std::fmod(o.phase + shift, 1.0);
+        }
+        return movers;
+    }
+
+    double Simulation::timeLimit(double globalPathLength, double maxSpeed) const
+    {
+        if (scenario_.sim.timeLimit)
+            return *scenario_.sim.timeLimit;
+        return 3.0 * globalPathLength / maxSpeed + 30.0;
+    }
+
+    RunResult Simulation::run(dwa::LocalPlanner &planner, const std::vector<Eigen::Vector2d> &globalPath,
+                              const std::vector<Eigen::Vector2d> &keyPoints, std::uint64_t seed) const
+    {
+        const dwa::Config &limits = planner.config();
+        const double dt = scenario_.sim.dt;
+        const double radius = scenario_.scenario.uavRadius;
+        const Eigen::Vector2d goal(scenario_.scenario.goal.x(), scenario_.scenario.goal.y());
+        const std::vector<MovingObstacle> movers = moversForSeed(seed);
+        SensorModel sensor(scenario_.sensor, streamSeed(seed, 2));
+
+        RunResult result;
+        result.seed = seed;
+        result.globalPath = globalPath;
+        result.keyPoints = keyPoints;
+        result.obstacleTracks.resize(movers.size());
+        result.minStaticClearance = kInf;
+        result.minDynamicClearance = kInf;
+
+        planner.reset();
+        planner.setKeyPoints(keyPoints);
+
+        const Eigen::Vector2d start(scenario_.scenario.start.x(), scenario_.scenario.start.y());
+        const double pathLengthForLimit = globalPath.size() >= 2 ? polylineLength(globalPath) : (goal - start).norm();
+        const double limit = timeLimit(pathLengthForLimit, limits.max_speed);
+        // Whole steps only; the epsilon keeps 30.0 / 0.1 from becoming 299.99.. steps.
+        const long maxSteps = long(std::ceil(limit / dt - 1e-9));
+
+        Pose2 pose{start.x(), start.y(), scenario_.startHeading()};
+        double v = 0.0, w = 0.0, t = 0.0;
+        bool staticContact = false;
+        std::vector<char> moverContact(movers.size(), 0);
+        std::vector<double> stepMs;
+
+        auto record = [&]() {
+            result.trajectory.push_back({t, pose.x, pose.y, pose.heading, v, w});
+            for (std::size_t i = 0; i < movers.size(); ++i)
+                result.obstacleTracks[i].push_back(movers[i].centre(t));
+            const Eigen::Vector3d p(pose.x, pose.y, 0.0);
+            result.minStaticClearance = std::min(result.minStaticClearance, world_.distance(p) - radius);
+            for (const MovingObstacle &o : movers)
+            {
+                const Eigen::Vector2d c = o.centre(t), h = o.halfExtents();
+                result.minDynamicClearance =
+                    std::min(result.minDynamicClearance, pointRectangleDistance(pose.position(), c - h, c + h) - radius);
+            }
+        };
+        record();
+
+        // A start touching an obstacle is a contact from the first instant.
+        if (!world_.isFree(Eigen::Vector3d(pose.x, pose.y, 0.0), radius))
+        {
+            staticContact = true;
+            ++result.staticCollisions;
+        }
+        for (std::size_t i = 0; i < movers.size(); ++i)
+        {
+            const Eigen::Vector2d c = movers[i].centre(0.0), h = movers[i].halfExtents();
+            if (pointRectangleDistance(pose.position(), c - h, c + h) <= radius)
+            {
+                moverContact[i] = 1;
+                ++result.dynamicCollisions;
+            }
+        }
+
+        result.outcome = "timeout";
+        const bool initialContact = result.staticCollisions + result.dynamicCollisions > 0;
+        if (initialContact && scenario_.sim.stopOnCollision)
+            result.outcome = "collision";
+        for (long step = 0; step < maxSteps && !(initialContact && scenario_.sim.stopOnCollision); ++step)
+        {
+            if ((pose.position() - goal).norm() <= scenario_.sim.goalTolerance)
+            {
+                result.reachedGoal = true;
+                result.outcome = "goal";
+                break;
+            }
+
+            std::vector<dwa::PerceivedObstacle> perceived;
+            for (const Detection &d : sensor.sense(pose, t, movers))
+                perceived.push_back(d.obstacle);
+            const dwa::UavState state{pose.x, pose.y, pose.heading, v, w};
+
+            const auto begin = std::chrono::steady_clock::now();
+            const dwa::ControlOutput out = planner.step(state, perceived);
+            const auto end = std::chrono::steady_clock::now();
+            const double ms = std::chrono::duration<double, std::milli>(end - begin).count();
+            stepMs.push_back(ms);
+            result.localComputeTime += ms / 1000.0;
+
+            // The vehicle, not the controller, enforces its limits.
+            double vCmd = std::clamp(out.v, 0.0, limits.max_speed);
+            double wCmd = clampMagnitude(out.w, limits.max_yaw_rate);
+            vCmd = std::clamp(vCmd, v - limits.max_accel * dt, v + limits.max_accel * dt);
+            wCmd = std::clamp(wCmd, w - limits.max_yaw_accel * dt, w + limits.max_yaw_accel * dt);
+            vCmd = std::clamp(vCmd, 0.0, limits.max_speed);
+            wCmd = clampMagnitude(wCmd, limits.max_yaw_rate);
+            if (std::abs(vCmd - out.v) > 1e-9 || std::abs(wCmd - out.w) > 1e-9)
+                ++result.commandClamps;
+
+            if (out.stopped)
+                ++result.stops;
+            if (out.replanned)
+                ++result.replans;
+            if (out.zone == dwa::DangerZone::Controllable)
+                ++result.stepsInR1;
+            else if (out.zone == dwa::DangerZone::Extreme)
+                ++result.stepsInR2;
+
+            // Contact over the whole motion of this step.
+            const bool hitStatic = swept_.hitsStatic(world_, pose, vCmd, wCmd, dt, radius);
+            if (hitStatic && !staticContact)
+                ++result.staticCollisions;
+            staticContact = hitStatic;
+            for (std::size_t i = 0; i < movers.size(); ++i)
+            {
+                const bool hit = swept_.hitsMoving(movers[i], t, pose, vCmd, wCmd, dt, radius);
+                if (hit && !moverContact[i])
+                    ++result.dynamicCollisions;
+                moverContact[i] = hit;
+            }
+
+            pose = integrateUnicycle(pose, vCmd, wCmd, dt);
+            v = vCmd;
+            w = wCmd;
+            t = double(step + 1) * dt;  // no drift from repeated addition
+            ++result.steps;
+            record();
+
+            const bool inContact = hitStatic || std::any_of(moverContact.begin(), moverContact.end(),
+                                                            [](char c) { return c != 0; });
+            if (inContact && scenario_.sim.stopOnCollision)
+            {
+                result.outcome = "collision";
+                break;
+            }
+        }
+        if (result.outcome == "timeout" && (pose.position() - goal).norm() <= scenario_.sim.goalTolerance)
+        {
+            result.reachedGoal = true;  // reached exactly on the last step
+            result.outcome = "goal";
+        }
+
+        result.collisions = result.staticCollisions + result.dynamicCollisions;
+        if (result.reachedGoal && result.collisions > 0)
+            result.outcome = "goal_with_collision";
+        result.success = result.reachedGoal && result.collisions == 0;
+        result.simTime = t;
+        result.pathLength = pathLength(result.trajectory);
+        result.totalTurnDeg = totalTurnDegrees(result.trajectory);
+        result.stepMedianMs = median(stepMs);
+        result.stepMaxMs = stepMs.empty() ? 0.0 : *std::max_element(stepMs.begin(), stepMs.end());
+        return result;
+    }
+}  // namespace bgonav::harness
