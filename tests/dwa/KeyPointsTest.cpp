@@ -86,3 +86,15 @@ TEST(KeyPoints, BadInputThrowsInputError)
     EXPECT_THROW(extractKeyPoints({{0, 0}, {1, 0}}, free, bad), bgonav::InputError);
     EXPECT_THROW(extractKeyPoints({{0, 0}, {std::nan(""), 0}}, free, KeyPointOptions{}), bgonav::InputError);
 }
+
+TEST(KeyPoints, OptionsComeFromTheConfigKeys)
+{
+    Config c = makePreset("ea-dwa");
+    setParameter(c, "keypoint_safety", 0.5);
+    const KeyPointOptions o = keyPointOptions(c);
+    EXPECT_DOUBLE_EQ(o.safetyThreshold, 0.5);
+    EXPECT_DOUBLE_EQ(o.angleTolerance, c.keypoint_angle_tolerance);
+    // The grazing shortcut of ShortcutGrazingTheThresholdIsRejected passes with the looser threshold.
+    BoxClearance world({{3.0, 0.5, 4.5, 2.0}});
+    EXPECT_EQ(extractKeyPoints({{0, 0}, {5, 0}, {5, 5}}, world, o).size(), 2u);
+}

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include "bgonav/dwa/Config.h"
 #include "bgonav/world/ClearanceSource.h"
 
 namespace bgonav::dwa
@@ -14,6 +15,12 @@ namespace bgonav::dwa
         double angleTolerance{0.0873}; ///< rad: a turn below this is collinear and its node dropped
         double checkStep{0.1};         ///< m: spacing of the clearance checks along a segment
     };
+
+    /** \brief The keypoint_* fields of a Config. */
+    inline KeyPointOptions keyPointOptions(const Config &config)
+    {
+        return KeyPointOptions{config.keypoint_safety, config.keypoint_angle_tolerance, config.keypoint_check_step};
+    }
 
     /** \brief True when every point of segment a -> b, sampled at most step apart (ends included), has
         statics.distance() > threshold. */
