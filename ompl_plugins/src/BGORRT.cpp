@@ -278,6 +278,8 @@ ob::PlannerStatus bgonav::BGORRT::solve(const ob::PlannerTerminationCondition &p
     const KinematicConstraints kc = position_ ? settings_.constraints() : KinematicConstraints{};
     if (settings_.getPrune())
         greedyPrune(*path, kc, ptc);
+    if (settings_.getPrune() && settings_.getTighten() && position_ && !ptc)
+        tightenCorners(*path, kc, 4, ptc);
     if (settings_.getSmooth() && position_ && !ptc)
         clampedBSplineSmooth(*path, kc, {}, ptc);
     pdef_->addSolutionPath(path, approximate, approximate ? approximationDistance : 0., getName());

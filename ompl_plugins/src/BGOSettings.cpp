@@ -104,6 +104,8 @@ void bgonav::BGOSettings::declare(ompl::base::ParamSet &params)
     dbl("max_climb_angle", &BGOSettings::setMaxClimbAngle, &BGOSettings::getMaxClimbAngle, "0.:1.:89.");
     params.declareParam<bool>("prune", [this](bool v) { setPrune(v); }, [this] { return getPrune(); });
     params["prune"].setRangeSuggestion("0,1");
+    params.declareParam<bool>("tighten", [this](bool v) { setTighten(v); }, [this] { return getTighten(); });
+    params["tighten"].setRangeSuggestion("0,1");
     params.declareParam<bool>("smooth", [this](bool v) { setSmooth(v); }, [this] { return getSmooth(); });
     params["smooth"].setRangeSuggestion("0,1");
 }

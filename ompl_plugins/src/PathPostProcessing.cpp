@@ -155,6 +155,72 @@ bool bgonav::greedyPrune(og::PathGeometric &path, const KinematicConstraints &co
     return completed;
 }
 
+bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints &constraints, unsigned int rounds,
+                            const ob::PlannerTerminationCondition &ptc)
+{
+    const ob::SpaceInformationPtr &si = path.getSpaceInformation();
+    if (!PositionAccess::supports(*si->getStateSpace()))
+        return true;
+    const PositionAccess access(*si->getStateSpace());
+    const ob::StateSpacePtr &space = si->getStateSpace();
+    ob::State *p = si->allocState();
+    ob::State *q = si->allocState();
+    bool completed = true;
+    for (unsigned int round = 0; round < rounds && completed; ++round)
+    {
+        const double before = path.length();
+        std::vector<ob::State *> &s = path.getStates();
+        for (std::size_t i = 1; i + 1 < s.size(); ++i)
+        {
+            if (ptc)
+            {
+                completed = false;
+                break;
+            }
+            const Eigen::Vector3d u = access.get(s[i - 1]), v = access.get(s[i]), w = access.get(s[i + 1]);
+            auto feasible = [&](double t)
+            {
+                space->interpolate(s[i], s[i - 1], t, p);
+                space->interpolate(s[i], s[i + 1], t, q);
+                if (constraints.any())
+                {
+                    const Eigen::Vector3d pp = access.get(p), qq = access.get(q);
+                    if (!constraints.segmentAllowed(u, pp, false) || !constraints.segmentAllowed(pp, qq, false) ||
+                        !constraints.segmentAllowed(qq, w, i + 2 == s.size()) || !constraints.turnAllowed(u, pp, qq) ||
+                        !constraints.turnAllowed(pp, qq, w))
+                        return false;
+                    if (i >= 2 && !constraints.turnAllowed(access.get(s[i - 2]), u, pp))
+                        return false;
+                    if (i + 2 < s.size() && !constraints.turnAllowed(qq, w, access.get(s[i + 2])))
+                        return false;
+                }
+                return si->checkMotion(p, q);
+            };
+            double lo = 0., hi = 1.;
+            for (int k = 0; k < 12; ++k)
+            {
+                const double mid = 0.5 * (lo + hi);
+                (feasible(mid) ? lo : hi) = mid;
+            }
+            if (lo < 1e-3 || !feasible(lo) || (v - u).norm() * lo < 1e-6)
+                continue;
+            // feasible(lo) left the cut points in p and q.
+            ob::State *np = si->cloneState(p);
+            ob::State *nq = si->cloneState(q);
+            si->freeState(s[i]);
+            s[i] = np;
+            s.insert(s.begin() + static_cast<std::ptrdiff_t>(i) + 1, nq);
+            ++i;  // continue after Q; the next corner sees Q as its predecessor
+        }
+        greedyPrune(path, constraints, ptc);
+        if (before - path.length() < 1e-6 * before)
+            break;
+    }
+    si->freeState(p);
+    si->freeState(q);
+    return completed && !ptc;
+}
+
 Eigen::Vector3d bgonav::evaluateClampedBSpline(const std::vector<Eigen::Vector3d> &controlPoints, int degree,
                                                double u)
 {

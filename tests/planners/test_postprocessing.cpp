@@ -245,3 +245,21 @@ TEST(Kinematics, PruningDoesNotCreateViolations)
         EXPECT_TRUE(s.world->pathFree(path));
     }
 }
+
+TEST(TightenCorners, ShortensPrunedPathsAndKeepsThemExactlyValid)
+{
+    Scene s = referenceSetup(SpaceKind::R2);
+    int shorter = 0;
+    for (int run = 0; run < 10; ++run)
+    {
+        og::PathGeometric path = rawRRTConnectPath(s, 2.);
+        bgonav::greedyPrune(path);
+        const double pruned = path.length();
+        EXPECT_TRUE(bgonav::tightenCorners(path));
+        EXPECT_LE(path.length(), pruned + 1e-9);
+        shorter += path.length() < pruned - 1e-3;
+        std::string why;
+        EXPECT_TRUE(s.world->pathFree(path, &why)) << why;
+    }
+    EXPECT_GT(shorter, 0);
+}

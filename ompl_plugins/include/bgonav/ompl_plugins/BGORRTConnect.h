@@ -18,7 +18,8 @@ namespace bgonav
        @anchor gBGORRTConnect
        @par Short description
        BGO-RRT-Connect (thesis §4.2, NOTES §6): RRT-Connect whose extension step in each tree is attracted
-       toward the other tree, followed by greedy pruning and a clamped cubic B-spline (as BGORRT).
+       toward the other tree, followed by greedy pruning, corner tightening and a clamped cubic B-spline (as
+       BGORRT).
 
        @par Details
        - Trees alternate as in RRT-Connect (the alternation survives repeated solve() calls). The extension step
@@ -65,6 +66,9 @@ namespace bgonav
         double getAttractionDecay() const { return settings_.getAttractionDecay(); }
         void setPrune(bool prune) { settings_.setPrune(prune); }
         bool getPrune() const { return settings_.getPrune(); }
+        /** \brief Corner cutting after pruning (tightenCorners(); an addition to the thesis). */
+        void setTighten(bool tighten) { settings_.setTighten(tighten); }
+        bool getTighten() const { return settings_.getTighten(); }
         void setSmooth(bool smooth) { settings_.setSmooth(smooth); }
         bool getSmooth() const { return settings_.getSmooth(); }
         void setMaxTurnAngle(double degrees) { settings_.setMaxTurnAngle(degrees); }

@@ -23,6 +23,7 @@ namespace bgonav
         | goal_bias | probability of sampling the goal instead of a uniform state | 0.05 |
         | attraction_decay | per-failure decay of α (AttractionSchedule); 1 = never decay | 0.5 |
         | prune | greedy pruning of the solution | true |
+        | tighten | corner cutting after pruning (tightenCorners; not in the thesis) | true |
         | smooth | clamped cubic B-spline of the pruned solution | true |
         | max_turn_angle | θmax in degrees, (0, 180]; 0 = off | 0 |
         | min_segment_length | L; 0 = off | 0 |
@@ -49,6 +50,8 @@ namespace bgonav
         double getAttractionDecay() const { return attractionDecay_; }
         void setPrune(bool prune) { prune_ = prune; }
         bool getPrune() const { return prune_; }
+        void setTighten(bool tighten) { tighten_ = tighten; }
+        bool getTighten() const { return tighten_; }
         void setSmooth(bool smooth) { smooth_ = smooth; }
         bool getSmooth() const { return smooth_; }
         bool setMaxTurnAngle(double degrees);
@@ -77,6 +80,7 @@ namespace bgonav
         double attractionDecay_{0.5};
         bool prune_{true};
         bool smooth_{true};
+        bool tighten_{true};
         double maxTurnDeg_{0.};
         double maxClimbDeg_{0.};
         KinematicConstraints constraints_;

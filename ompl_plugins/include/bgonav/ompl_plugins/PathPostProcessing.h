@@ -23,6 +23,18 @@ namespace bgonav
                      const ompl::base::PlannerTerminationCondition &ptc =
                          ompl::base::plannerNonTerminatingCondition());
 
+    /** \brief Deterministic corner cutting after greedyPrune() (not in the thesis; an addition measured in the
+        benchmark): each interior vertex v between u and w is replaced by P = v + t(u − v) and Q = v + t(w − v)
+        with the largest t in (0, 1) found by bisection for which P → Q passes `si->checkMotion` and the
+        kinematic constraints (length of the three new segments, turns at P and Q, climb). Greedy pruning only
+        keeps tree vertices, which lie off the obstacle corners; cutting the corners pulls the polyline taut
+        around them. `rounds` passes, each followed by greedyPrune(); stops early when a pass gains < 1e-6 of the
+        length. Never lengthens the path; keeps it valid. Returns false if ptc fired (the path is still valid). */
+    bool tightenCorners(ompl::geometric::PathGeometric &path, const KinematicConstraints &constraints = {},
+                        unsigned int rounds = 4,
+                        const ompl::base::PlannerTerminationCondition &ptc =
+                            ompl::base::plannerNonTerminatingCondition());
+
     /** \brief Options of clampedBSplineSmooth(). */
     struct BSplineOptions
     {
