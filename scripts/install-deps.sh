@@ -6,7 +6,8 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libompl-dev ompl-demos libfcl-dev libccd-dev liboctomap-dev libeigen3-dev libboost-dev
+  libompl-dev ompl-demos libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
+  libfcl-dev libccd-dev liboctomap-dev libeigen3-dev libboost-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 sqlite3
