@@ -41,29 +41,6 @@ namespace bgonav
             }
         };
 
-        struct AnyContact
-        {
-            fcl::CollisionRequestd request;  // one contact, no contact details: a boolean query
-            bool hit{false};
-        };
-
-        bool stopAtFirstContact(fcl::CollisionObjectd *o1, fcl::CollisionObjectd *o2, void *data)
-        {
-            auto *query = static_cast<AnyContact *>(data);
-            if (query->hit)
-                return true;
-            fcl::CollisionResultd result;
-            query->hit = fcl::collide(o1, o2, query->request, result) > 0;
-            return query->hit;
-        }
-
-        bool collidesWithAny(const fcl::DynamicAABBTreeCollisionManagerd &manager, fcl::CollisionObjectd &query)
-        {
-            AnyContact data;
-            manager.collide(&query, &data, stopAtFirstContact);
-            return data.hit;
-        }
-
         /** \brief Squared distance from point p to box b over the first `dim` axes. */
         double pointBoxSquaredDistance(const Eigen::Vector3d &p, const Box &b, int dim)
         {
@@ -140,6 +117,26 @@ namespace bgonav
             bool hit{false};
         };
 
+        /** \brief Narrow phase of distance(): point-box distance in closed form, FCL's broad phase
+            pruning with the best distance so far. */
+        struct NearestBox
+        {
+            Eigen::Vector3d point;
+            int dimension;
+            double distance{std::numeric_limits<double>::infinity()};
+        };
+
+        bool nearestBoxDistance(fcl::CollisionObjectd *o1, fcl::CollisionObjectd *o2, void *data, double &best)
+        {
+            auto *nearest = static_cast<NearestBox *>(data);
+            const void *user = o1->getUserData() != nullptr ? o1->getUserData() : o2->getUserData();
+            const Box &box = *static_cast<const Box *>(user);
+            nearest->distance =
+                std::min(nearest->distance, std::sqrt(pointBoxSquaredDistance(nearest->point, box, nearest->dimension)));
+            best = nearest->distance;
+            return best <= 0.0;
+        }
+
         bool stopAtFirstSweptContact(fcl::CollisionObjectd *o1, fcl::CollisionObjectd *o2, void *data)
         {
             auto *sweep = static_cast<ExactSweep *>(data);
@@ -197,9 +194,11 @@ namespace bgonav
 
         // In 2D the boxes are extruded along z. All 2D queries lie in the plane z = 0, and the nearest
         // point of a box that spans z = 0 to any point of that plane lies in the plane too, so any
-        // thickness is exact; a thickness of the order of the map keeps GJK well conditioned.
-        const double halfThickness =
-            std::max(1.0, 0.5 * std::max(bounds_.size().x(), bounds_.size().y()));
+        // thickness is exact (sphere-box tests and distances are closed-form in FCL; the swept test is
+        // ours). The slab is kept thin on purpose: FCL's AABB tree splits nodes along their longest
+        // axis, and a thick extrusion made that z for every node below the map's size, degrading the
+        // tree to a near-linear scan (measured: 16 us per state check on a 21 847-box map).
+        const double halfThickness = 1e-3;
 
         fcl_->objects.reserve(obstacles_.size());
         std::vector<fcl::CollisionObjectd *> raw;
@@ -257,7 +256,11 @@ namespace bgonav
         fcl::Transform3d pose = fcl::Transform3d::Identity();
         pose.translation() = centre;
         StackQueryObject query(sphere, pose);
-        return !collidesWithAny(fcl_->manager, query);
+        // Same closed-form narrow phase as the swept check (a segment of length 0); it agrees with
+        // FCL's sphere-box test (collision iff squared distance <= r^2) without its per-pair overhead.
+        ExactSweep sweep{centre, Eigen::Vector3d::Zero(), radius * radius, dimension_};
+        fcl_->manager.collide(&query, &sweep, stopAtFirstSweptContact);
+        return !sweep.hit;
     }
 
     bool World::isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const
@@ -303,8 +306,8 @@ namespace bgonav
         fcl::Transform3d pose = fcl::Transform3d::Identity();
         pose.translation() = point;
         StackQueryObject query(sphere, pose);
-        fcl::DefaultDistanceData<double> data;
-        fcl_->manager.distance(&query, &data, fcl::DefaultDistanceFunction<double>);
-        return std::max(0.0, data.result.min_distance);
+        NearestBox nearest{point, dimension_};
+        fcl_->manager.distance(&query, &nearest, nearestBoxDistance);
+        return nearest.distance;
     }
 }  // namespace bgonav
