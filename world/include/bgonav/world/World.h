@@ -12,6 +12,10 @@ namespace bgonav
 {
     /** \brief A world of static obstacles held as FCL boxes in a dynamic AABB tree.
 
+        FCL's broad phase (fcl::DynamicAABBTreeCollisionManagerd, with an fcl::Sphered or fcl::Capsuled
+        query object) selects the candidate boxes; the narrow phase is closed-form point/segment-box
+        distance, exact up to rounding (FCL's own GJK capsule-box test has a ~1e-7 m tolerance).
+
         Queries take the radius of the body (a sphere; a disc in 2D, where boxes are extruded along
         z and every query point has z = 0). All queries are const and thread-safe: each builds its own
         FCL query object, as OMPL's parallel planners and MoveIt's ParallelPlan require. */
