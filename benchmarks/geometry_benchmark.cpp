@@ -188,6 +188,8 @@ namespace
         std::printf("| motion, %.1f m: DiscreteMotionValidator | %.3f us | %.1f%% accepted |\n", range,
                     discRange * 1e6, 100 * discRangeOk);
         std::printf("| World::distance (FCL) | %.1f ns | exact |\n", exactDistance * 1e9);
+        std::printf("| (DiscreteMotionValidator samples every %.2f m: 1%% of the extent, OMPL's default) | | |\n",
+                    space->getLongestValidSegmentLength());
         std::printf("| DistanceField2D::distance (%.2f m) | %.1f ns | build %.1f ms, %dx%d samples, max error %.3f m |\n",
                     resolution, fieldLookup * 1e9, buildMs, field.width(), field.height(), worstError);
 
