@@ -174,7 +174,8 @@ void bgonav::addPlanCommand(CLI::App &app)
     command->add_option("--param", options->params,
                         "Planner parameter key=value (repeatable); overrides the scenario's planner: block")
         ->take_all()
-        ->expected(1);
+        ->expected(1)
+        ->allow_extra_args(false);  // one key=value per --param, so a scenario after it stays positional
     command->add_flag("-q,--quiet", options->quiet, "Print only the summary line");
     command->callback([options] { runPlan(*options); });
 }

@@ -50,10 +50,39 @@ namespace
         return out;
     }
 
+    /** Collects what OMPL logs while it is installed (a refused parameter explains itself through
+        OMPL_ERROR), so that the explanation ends up in the one-line InputError instead of on the console. */
+    class CapturedOmplLog : public ompl::msg::OutputHandler
+    {
+    public:
+        CapturedOmplLog() : previous_(ompl::msg::getOutputHandler())
+        {
+            ompl::msg::useOutputHandler(this);
+        }
+        ~CapturedOmplLog() override
+        {
+            ompl::msg::useOutputHandler(previous_);
+        }
+        CapturedOmplLog(const CapturedOmplLog &) = delete;
+        CapturedOmplLog &operator=(const CapturedOmplLog &) = delete;
+
+        void log(const std::string &text, ompl::msg::LogLevel level, const char * /*filename*/,
+                 int /*line*/) override
+        {
+            if (level >= ompl::msg::LOG_WARN && firstMessage_.empty())
+                firstMessage_ = text;
+        }
+        const std::string &firstMessage() const { return firstMessage_; }
+
+    private:
+        ompl::msg::OutputHandler *previous_;
+        std::string firstMessage_;
+    };
+
     /** OMPL's own string conversion accepts "3abc" as 3 and "2.5" for an int; a value that does not read as a
         number where the parameter holds a number is refused here instead. */
-    void applyParam(ob::Planner &planner, const std::string &key, const std::string &value, bool mustExist,
-                    const std::string &file, const std::string &field)
+    void applyParam(ob::Planner &planner, const std::string &plannerName, const std::string &key,
+                    const std::string &value, bool mustExist, const std::string &file, const std::string &field)
     {
         auto &params = planner.params();
         if (!params.hasParam(key))
@@ -63,7 +92,7 @@ namespace
             std::vector<std::string> names;
             params.getParamNames(names);
             throw bgonav::InputError(file, field,
-                                     "planner '" + planner.getName() + "' has no parameter '" + key +
+                                     "planner '" + plannerName + "' has no parameter '" + key +
                                          "'; its parameters are: " + joinNames(names));
         }
         const std::string current = params[key].getValue();
@@ -71,17 +100,22 @@ namespace
             throw bgonav::InputError(file, field, "expected a number, got '" + value + "'");
         bool accepted = false;
         std::string why;
-        try
         {
-            accepted = params.setParam(key, value);
-        }
-        catch (const std::exception &e)
-        {
-            why = e.what();
+            CapturedOmplLog log;
+            try
+            {
+                accepted = params.setParam(key, value);
+            }
+            catch (const std::exception &e)
+            {
+                why = e.what();
+            }
+            if (why.empty())
+                why = log.firstMessage();
         }
         if (!accepted)
             throw bgonav::InputError(file, field,
-                                     "planner '" + planner.getName() + "' refused the value '" + value + "'" +
+                                     "planner '" + plannerName + "' refused the value '" + value + "'" +
                                          (why.empty() ? std::string() : ": " + why));
     }
 
@@ -198,9 +232,9 @@ bgonav::PlanResult bgonav::PlanRunner::run(const PlanRequest &request, std::uint
         throw InputError("", "planner",
                          "unknown planner '" + request.planner + "'; known planners: " + joinNames(plannerNames()));
     for (const auto &[key, value] : request.defaults)
-        applyParam(*planner, key, value, false, request.defaultsSource, "planner." + key);
+        applyParam(*planner, request.planner, key, value, false, request.defaultsSource, "planner." + key);
     for (const auto &[key, value] : request.params)
-        applyParam(*planner, key, value, true, "", "--param " + key);
+        applyParam(*planner, request.planner, key, value, true, "", "--param " + key);
     setup.setPlanner(planner);
     setup.setup();
 
