@@ -6,7 +6,9 @@
 # Differences from the peer, by design: our velocities are v in [0, v_max] (the peer allows reverse down to
 # -0.5 m/s), the samples are a 20 x 21 grid over the one-period ("classic") window, plus w = 0 (the peer:
 # 0.01 m/s x 0.1 deg/s arange, about 400 at the start), the critics are normalised and maximised (Fox et al.)
-# with the thesis weights, and the simulator flies exact arcs (the peer: semi-implicit Euler).
+# with the peer's weights (to_goal 0.15, obstacle 1.0, speed 1.0 as a1, a2, a3; the thesis's 0.05/0.05/0.35
+# let the velocity term dominate and the UAV brakes into point (9, 11) after missing the goal), no
+# anti-stuck rule, and the simulator flies exact arcs (the peer: semi-implicit Euler).
 # Run it with `--global none` (the peer has no global planner): the goal is the only key point.
 bounds: [-3, -3, 16, 16]
 start: [0, 0, 0.39269908169872414]      # heading pi/8
@@ -38,6 +40,9 @@ uav:
 local:
   preset: dwa
   window: period
+  a1: 0.15
+  a2: 1.0
+  a3: 1.0
   horizon: 3.0
   sub_step: 0.1
   v_samples: 20

@@ -242,12 +242,12 @@ namespace bgonav::harness
         {
             if (!uav.IsMap())
                 throw InputError(file, "uav", "expected a map");
-            for (const char *key : {"radius", "max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel"})
+            for (const char *key : {"radius", "max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel", "brake_decel"})
                 if (uav[key])
                 {
                     const std::string field = std::string("uav.") + key;
                     const double value = r.number(uav[key], field);
-                    if (value < 0.0 || (value == 0.0 && std::string(key) != "radius"))
+                    if (value < 0.0 || (value == 0.0 && std::string(key) != "radius" && std::string(key) != "brake_decel"))
                         throw InputError(file, field, std::string("expected a limit > 0, got ") + r.text(uav[key]));
                     out.uavSettings.emplace_back(key, r.text(uav[key]));
                 }

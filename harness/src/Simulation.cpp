@@ -153,7 +153,7 @@ namespace bgonav::harness
             // The vehicle, not the controller, enforces its limits.
             double vCmd = std::clamp(out.v, 0.0, limits.max_speed);
             double wCmd = clampMagnitude(out.w, limits.max_yaw_rate);
-            vCmd = std::clamp(vCmd, v - limits.max_accel * dt, v + limits.max_accel * dt);
+            vCmd = std::clamp(vCmd, v - limits.effectiveBrakeDecel() * dt, v + limits.max_accel * dt);
             wCmd = std::clamp(wCmd, w - limits.max_yaw_accel * dt, w + limits.max_yaw_accel * dt);
             vCmd = std::clamp(vCmd, 0.0, limits.max_speed);
             wCmd = clampMagnitude(wCmd, limits.max_yaw_rate);

@@ -28,8 +28,8 @@ namespace bgonav::harness
     using LocalSetting = std::pair<std::string, std::string>;
 
     /** \brief A whole simulation scenario: the static scenario (world/Scenario.h) plus
-        - `uav: {radius, max_speed, max_yaw_rate, max_accel, max_yaw_accel}` (rad/s, rad/s^2; missing keys keep
-          the controller defaults),
+        - `uav: {radius, max_speed, max_yaw_rate, max_accel, max_yaw_accel, brake_decel}` (m/s, rad/s, m/s^2,
+          rad/s^2; brake_decel 0 = max_accel; missing keys keep the controller defaults),
         - `dynamic_obstacles: [{size: [w, h], from: [x, y], to: [x, y], speed, phase}, ...]` or
           `{size, from, heading, speed}` for a constant heading,
         - `local: {preset: dwa|ea-dwa|apf, <any dwa::Config name>: value, ...}`,

@@ -15,7 +15,7 @@ namespace bgonav::harness
 {
     /** \brief The closed loop of thesis 4.4, steps 4-9, at a fixed control period sim.dt:
         sense the moving obstacles (SensorModel), ask the controller for (v, w), clamp the command to the UAV's
-        limits (speed in [0, max_speed], |w| <= max_yaw_rate, |dv| <= max_accel dt, |dw| <= max_yaw_accel dt:
+        limits (speed in [0, max_speed], |w| <= max_yaw_rate, dv in [-brake_decel dt, max_accel dt], |dw| <= max_yaw_accel dt:
         the flown velocities never exceed them, whatever the controller returns), fly the exact unicycle arc
         for dt, move the obstacles, and check the whole motion for contact (SweptCollision, the UAV disc of
         its real radius against the static boxes of `world` and against every moving box).
