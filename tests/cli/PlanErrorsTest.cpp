@@ -1,0 +1,157 @@
+// Bad input to `bgonav plan` ends in a non-zero exit code and exactly one line on stderr that names the file and
+// the field; an unreachable goal ends within the time limit with "no path".
+
+#include <algorithm>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "CliTestSupport.h"
+
+using cli_test::runTool;
+using cli_test::ScratchDir;
+
+namespace
+{
+    const char *kValidScenario = R"(bounds: [0, 0, 40, 40]
+uav: {radius: 0.5}
+inflation: 1.0
+start: [2, 2]
+goal: [35, 35]
+boxes:
+  - [10, 0, 14, 30]
+)";
+
+    std::string replaced(std::string text, const std::string &from, const std::string &to)
+    {
+        const auto at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos)
+            text.replace(at, from.size(), to);
+        return text;
+    }
+
+    /** The tool failed with one line on stderr starting "bgonav: error: " that contains every given word. */
+    void expectOneLineError(const cli_test::ToolRun &run, const std::vector<std::string> &words, int exitCode = 1)
+    {
+        EXPECT_EQ(run.exitCode, exitCode) << run.err;
+        EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+        EXPECT_EQ(run.err.rfind("bgonav: error: ", 0), 0u) << run.err;
+        for (const auto &word : words)
+            EXPECT_NE(run.err.find(word), std::string::npos) << "'" << word << "' missing from: " << run.err;
+    }
+}  // namespace
+
+TEST(PlanErrors, TheValidBaseScenarioPlans)
+{
+    ScratchDir dir;
+    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    const auto run = runTool(dir, "plan ok.yaml -q");
+    EXPECT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_TRUE(run.err.empty()) << run.err;
+}
+
+TEST(PlanErrors, MissingFile)
+{
+    ScratchDir dir;
+    expectOneLineError(runTool(dir, "plan no_such_scenario.yaml"), {"no_such_scenario.yaml"});
+}
+
+TEST(PlanErrors, MalformedYaml)
+{
+    ScratchDir dir;
+    cli_test::writeText(dir.file("broken.yaml"), "bounds: [0, 0, 40\nboxes: [[1, 2\n");
+    expectOneLineError(runTool(dir, "plan broken.yaml"), {"broken.yaml"});
+}
+
+TEST(PlanErrors, NegativeRadius)
+{
+    ScratchDir dir;
+    cli_test::writeText(dir.file("negative.yaml"), replaced(kValidScenario, "radius: 0.5", "radius: -1"));
+    expectOneLineError(runTool(dir, "plan negative.yaml"), {"negative.yaml", "radius"});
+}
+
+TEST(PlanErrors, StartInsideAnObstacle)
+{
+    ScratchDir dir;
+    cli_test::writeText(dir.file("start_inside.yaml"), replaced(kValidScenario, "start: [2, 2]", "start: [12, 5]"));
+    expectOneLineError(runTool(dir, "plan start_inside.yaml"), {"start_inside.yaml", "start"});
+}
+
+TEST(PlanErrors, UnknownPlanner)
+{
+    ScratchDir dir;
+    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    expectOneLineError(runTool(dir, "plan ok.yaml --planner no-such-planner"), {"planner", "no-such-planner"});
+}
+
+TEST(PlanErrors, UnknownParamKey)
+{
+    ScratchDir dir;
+    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    expectOneLineError(runTool(dir, "plan ok.yaml --param no_such_key=1"), {"--param", "no_such_key"});
+}
+
+TEST(PlanErrors, RefusedParamValues)
+{
+    ScratchDir dir;
+    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    expectOneLineError(runTool(dir, "plan ok.yaml --param range=fast"), {"--param range", "fast"});
+    expectOneLineError(runTool(dir, "plan ok.yaml --planner bgo-rrt --param range=-2"), {"--param range", "-2"});
+    expectOneLineError(runTool(dir, "plan ok.yaml --param range"), {"--param", "key=value"});
+}
+
+TEST(PlanErrors, RefusedValueInTheScenarioPlannerBlockNamesFileAndField)
+{
+    ScratchDir dir;
+    cli_test::writeText(dir.file("block.yaml"), std::string(kValidScenario) + "planner: {range: -3}\n");
+    expectOneLineError(runTool(dir, "plan block.yaml --planner bgo-rrt"), {"block.yaml", "planner.range"});
+}
+
+TEST(PlanErrors, UsageErrorsExitWithTwo)
+{
+    ScratchDir dir;
+    expectOneLineError(runTool(dir, "plan"), {"scenario"}, 2);
+    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    expectOneLineError(runTool(dir, "plan ok.yaml --no-such-option"), {"--no-such-option"}, 2);
+    expectOneLineError(runTool(dir, "plan ok.yaml --runs 0"), {"runs"}, 2);
+}
+
+TEST(PlanErrors, UnreachableGoalReportsNoPathWithinTheTimeLimitAndStillWritesJson)
+{
+    ScratchDir dir;
+    // The goal sits in a closed room: four walls around (35, 35).
+    cli_test::writeText(dir.file("enclosed.yaml"), R"(bounds: [0, 0, 50, 50]
+start: [5, 5]
+goal: [40, 40]
+boxes:
+  - [30, 30, 50, 32]
+  - [30, 48, 50, 50]
+  - [30, 30, 32, 50]
+  - [48, 30, 50, 50]
+)");
+    for (const std::string planner : {"bgo-rrt-connect", "rrt"})
+    {
+        SCOPED_TRACE(planner);
+        const auto run =
+            runTool(dir, "plan enclosed.yaml --planner " + planner + " --time-limit 0.2 --runs 2 --json out.json");
+        expectOneLineError(run, {"enclosed.yaml", "no path found within the time limit of 200 ms"});
+        const auto report = nlohmann::json::parse(cli_test::readText(dir.file("out.json")));
+        ASSERT_EQ(report.at("runs").size(), 2u);
+        for (const auto &r : report.at("runs"))
+        {
+            EXPECT_FALSE(r.at("solved").get<bool>());
+            EXPECT_TRUE(r.at("path").empty());
+        }
+        EXPECT_EQ(report.at("summary").at("failures").get<int>(), 2);
+        EXPECT_TRUE(report.at("summary").at("median").at("length").is_null());
+    }
+}
+
+TEST(PlanErrors, UnwritableOutputFile)
+{
+    ScratchDir dir;
+    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    expectOneLineError(runTool(dir, "plan ok.yaml -q --json /nonexistent_dir/out.json"), {"/nonexistent_dir/out.json"});
+}
