@@ -25,9 +25,6 @@ set(BGONAV_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 set(BGONAV_WARNINGS -Wall -Wextra)
 
 include(BgonavDependencies)
-find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)
 include(BgonavLibrary)
 
 add_subdirectory(world)

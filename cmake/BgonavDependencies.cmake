@@ -5,6 +5,10 @@ include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 REQUIRED NO_MODULE)
 find_dependency(fcl REQUIRED)
 find_dependency(ompl REQUIRED)
+# Static libraries carry their private link dependencies, so a consumer needs these targets too.
+find_dependency(yaml-cpp REQUIRED)
+find_dependency(nlohmann_json REQUIRED)
+find_dependency(CLI11 REQUIRED)
 
 # OMPL 1.5.2 exports only variables; wrap them in a target that can be linked by name.
 if(NOT TARGET bgonav_deps::ompl)

@@ -1,6 +1,6 @@
 # bgonav::harness — wires planners and controllers: simulation, sensor model, metrics, JSON/SVG output,
 # and the `bgonav` command-line tool.
-bgonav_add_library(harness PUBLIC_DEPS bgonav::ompl_plugins bgonav::dwa PRIVATE_DEPS yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
+bgonav_add_library(harness PUBLIC_DEPS bgonav::ompl_plugins bgonav::dwa nlohmann_json::nlohmann_json PRIVATE_DEPS yaml-cpp CLI11::CLI11)
 
 if(NOT TARGET bgonav::harness OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/bgonav_main.cpp)
   return()
