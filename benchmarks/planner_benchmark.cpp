@@ -2,9 +2,14 @@
 // on the T3 map and on a Moving AI map, 50 runs each, one validity checker for all (bgonav::useWorld, exact
 // capsule motions), steady_clock around solve() (+ simplify). Every path is audited with an analytic
 // segment-to-box distance test written here (independent of FCL and of bgonav's validator). A third problem,
-// a U-shaped trap opening away from the goal, measures the AttractionSchedule (attraction_decay 0.5 vs 1).
+// a U-shaped trap opening away from the goal, measures the AttractionSchedule. The configurations of one problem
+// run interleaved (run r of each before run r + 1) so that machine load hits all alike; compare the ratios.
+// "checks" counts si->checkMotion calls per solve (a counting wrapper around the world's validator). On the box
+// maps the reference is the visibility-graph shortest path (world/VisibilityGraph.h); on the Moving AI map it is
+// the scenario's octile optimum, which is not the any-angle optimum.
 //
-// usage: planner_benchmark [runs=50]
+// usage: planner_benchmark [runs=50]          the tables
+//        planner_benchmark sweep [runs=50]    tree vertices by attraction_decay / attraction_target, T1 T2 T3 trap
 
 #include <algorithm>
 #include <chrono>
@@ -16,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
@@ -29,6 +35,7 @@
 #include "bgonav/ompl_plugins/WorldValidity.h"
 #include "bgonav/world/OccupancyGrid.h"
 #include "bgonav/world/Scenario.h"
+#include "bgonav/world/VisibilityGraph.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -42,7 +49,8 @@ namespace
         double radius;
         Eigen::Vector2d start, goal;
         double timeLimit;
-        std::string reference;  // optimum or other reference length, as text
+        std::string reference;  // how the reference length was obtained, as text
+        double referenceLength;  // NaN when none
     };
 
     struct Config
@@ -129,7 +137,38 @@ namespace
         return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     }
 
-    ob::SpaceInformationPtr makeSpace(const Problem &p)
+    /** Forwards to the world's exact validator and counts the calls (the cost model of every planner here). */
+    class CountingMotionValidator : public ob::MotionValidator
+    {
+    public:
+        CountingMotionValidator(const ob::SpaceInformationPtr &si, ob::MotionValidatorPtr inner)
+          : ob::MotionValidator(si), inner_(std::move(inner))
+        {
+        }
+        bool checkMotion(const ob::State *s1, const ob::State *s2) const override
+        {
+            ++calls;
+            return inner_->checkMotion(s1, s2);
+        }
+        bool checkMotion(const ob::State *s1, const ob::State *s2,
+                         std::pair<ob::State *, double> &lastValid) const override
+        {
+            ++calls;
+            return inner_->checkMotion(s1, s2, lastValid);
+        }
+        mutable unsigned long calls{0};
+
+    private:
+        ob::MotionValidatorPtr inner_;
+    };
+
+    struct Space
+    {
+        ob::SpaceInformationPtr si;
+        std::shared_ptr<CountingMotionValidator> counter;
+    };
+
+    Space makeSpace(const Problem &p)
     {
         auto space = std::make_shared<ob::RealVectorStateSpace>(2);
         ob::RealVectorBounds bounds(2);
@@ -140,18 +179,40 @@ namespace
         space->setBounds(bounds);
         auto si = std::make_shared<ob::SpaceInformation>(space);
         bgonav::useWorld(si, p.world, p.radius);
+        auto counter = std::make_shared<CountingMotionValidator>(si, si->getMotionValidator());
+        si->setMotionValidator(counter);
         si->setup();
-        return si;
+        return {si, counter};
     }
 
-    void run(const Problem &problem, const std::vector<Config> &configs, int runs)
+    struct Row
     {
-        std::printf("\n== %s: start (%.2f, %.2f) goal (%.2f, %.2f), radius %.2f, %d runs, limit %.1f s; reference: %s\n",
-                    problem.name.c_str(), problem.start.x(), problem.start.y(), problem.goal.x(), problem.goal.y(),
-                    problem.radius, runs, problem.timeLimit, problem.reference.c_str());
-        std::printf("%-34s %10s %10s %12s %9s %8s %8s\n", "planner", "median ms", "max ms", "median len", "vertices",
-                    "success", "invalid");
-        auto si = makeSpace(problem);
+        std::vector<double> times, lengths, vertices, checks;
+        int success{0}, invalid{0};
+        double maxTime{0.};
+    };
+
+    /** Runs every configuration `runs` times, interleaved (run r of every configuration before run r + 1), so
+        that the machine's load affects all rows alike; returns the rows in the order of configs. */
+    std::vector<Row> run(const Problem &problem, const std::vector<Config> &configs, int runs, bool print = true)
+    {
+        if (print)
+        {
+            std::printf("\n== %s: start (%.2f, %.2f) goal (%.2f, %.2f), radius %.2f, %d runs (interleaved), limit "
+                        "%.1f s\n   reference: %s\n",
+                        problem.name.c_str(), problem.start.x(), problem.start.y(), problem.goal.x(),
+                        problem.goal.y(), problem.radius, runs, problem.timeLimit, problem.reference.c_str());
+            std::printf("%-40s %9s %9s %10s %8s %9s %8s %7s %7s\n", "planner", "median ms", "max ms", "median len",
+                        "vs ref", "vertices", "checks", "success", "invalid");
+        }
+        const Space space = makeSpace(problem);
+        const ob::SpaceInformationPtr &si = space.si;
+        struct Slot
+        {
+            ob::PlannerPtr planner;
+            ob::ProblemDefinitionPtr pdef;
+        };
+        std::vector<Slot> slots;
         for (const auto &config : configs)
         {
             auto pdef = std::make_shared<ob::ProblemDefinition>(si);
@@ -164,43 +225,85 @@ namespace
             auto planner = bgonav::allocatePlanner(config.planner, si);
             for (const auto &[k, v] : config.params)
                 if (!planner->params().setParam(k, v))
-                    std::printf("  (param %s=%s refused)\n", k.c_str(), v.c_str());
+                    std::printf("  (%s: param %s=%s refused)\n", config.label.c_str(), k.c_str(), v.c_str());
             planner->setProblemDefinition(pdef);
             planner->setup();
-            og::PathSimplifier simplifier(si);
-            std::vector<double> times, lengths, vertices;
-            int success = 0, invalid = 0;
-            double maxTime = 0.;
-            for (int r = 0; r < runs; ++r)
+            slots.push_back({planner, pdef});
+        }
+        og::PathSimplifier simplifier(si);
+        std::vector<Row> rows(configs.size());
+        for (int r = 0; r < runs; ++r)
+            for (std::size_t c = 0; c < configs.size(); ++c)
             {
-                planner->clear();
-                pdef->clearSolutionPaths();
+                Row &row = rows[c];
+                const Slot &slot = slots[c];
+                slot.planner->clear();
+                slot.pdef->clearSolutionPaths();
+                const unsigned long checksBefore = space.counter->calls;
                 const auto t0 = std::chrono::steady_clock::now();
-                const ob::PlannerStatus status = planner->solve(problem.timeLimit);
+                const ob::PlannerStatus status = slot.planner->solve(problem.timeLimit);
                 og::PathGeometric path(si);
                 const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
                 if (exact)
                 {
-                    path = *pdef->getSolutionPath()->as<og::PathGeometric>();
-                    if (config.simplify)
+                    path = *slot.pdef->getSolutionPath()->as<og::PathGeometric>();
+                    if (configs[c].simplify)
                         simplifier.simplifyMax(path);
                 }
                 const double ms =
                     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+                row.checks.push_back(static_cast<double>(space.counter->calls - checksBefore));
                 ob::PlannerData data(si);
-                planner->getPlannerData(data);
-                vertices.push_back(data.numVertices());
-                times.push_back(ms);
-                maxTime = std::max(maxTime, ms);
+                slot.planner->getPlannerData(data);
+                row.vertices.push_back(data.numVertices());
+                row.times.push_back(ms);
+                row.maxTime = std::max(row.maxTime, ms);
                 if (!exact)
                     continue;
-                ++success;
-                lengths.push_back(path.length());
+                ++row.success;
+                row.lengths.push_back(path.length());
                 if (!pathExactlyFree(path, problem))
-                    ++invalid;
+                    ++row.invalid;
             }
-            std::printf("%-34s %10.3f %10.3f %12.2f %9.0f %5d/%-2d %8d\n", config.label.c_str(), median(times), maxTime,
-                        median(lengths), median(vertices), success, runs, invalid);
+        if (print)
+            for (std::size_t c = 0; c < configs.size(); ++c)
+            {
+                const Row &row = rows[c];
+                char gap[32] = "-";
+                if (std::isfinite(problem.referenceLength) && !row.lengths.empty())
+                    std::snprintf(gap, sizeof gap, "%+.1f%%", 100. * (median(row.lengths) / problem.referenceLength - 1.));
+                std::printf("%-40s %9.3f %9.3f %10.2f %8s %9.0f %8.0f %4d/%-2d %7d\n", configs[c].label.c_str(),
+                            median(row.times), row.maxTime, median(row.lengths), gap, median(row.vertices),
+                            median(row.checks), row.success, runs, row.invalid);
+            }
+        return rows;
+    }
+
+    /** Ratio lines "a / b" for time, length and vertices (the targets), and the 5 % line. */
+    void compare(const Problem &problem, const std::vector<Config> &configs, const std::vector<Row> &rows,
+                 const std::string &a, const std::string &b)
+    {
+        auto find = [&](const std::string &label) -> int
+        {
+            for (std::size_t i = 0; i < configs.size(); ++i)
+                if (configs[i].label == label)
+                    return static_cast<int>(i);
+            return -1;
+        };
+        const int ia = find(a), ib = find(b);
+        if (ia < 0 || ib < 0)
+            return;
+        const Row &ra = rows[ia], &rb = rows[ib];
+        const double t = median(ra.times) / median(rb.times), l = median(ra.lengths) / median(rb.lengths),
+                     v = median(ra.vertices) / median(rb.vertices);
+        std::printf("   ratio %s / %s: time %.2f (%s), length %.3f (%s), vertices %.2f (%s), invalid %d\n", a.c_str(),
+                    b.c_str(), t, t <= 1. ? "met" : "NOT met", l, l <= 1. ? "met" : "NOT met", v,
+                    v < 1. ? "met" : "NOT met", ra.invalid);
+        if (std::isfinite(problem.referenceLength))
+        {
+            const double gap = median(ra.lengths) / problem.referenceLength - 1.;
+            std::printf("   5%% check: %s median %.2f vs reference %.2f: %+.1f%% (%s)\n", a.c_str(), median(ra.lengths),
+                        problem.referenceLength, 100. * gap, gap <= 0.05 ? "within 5%" : "NOT within 5%");
         }
     }
 
@@ -208,67 +311,27 @@ namespace
     {
         return std::make_shared<const bgonav::World>(s.makeWorld());
     }
-}  // namespace
 
-int main(int argc, char **argv)
-{
-    ompl::RNG::setSeed(42);
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    const int runs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 50;
-
-    const std::vector<std::pair<std::string, std::string>> thesis{{"range", "2"}, {"attraction", "2"}};
-    const std::vector<Config> configs{
-        {"RRT (range 2)", "rrt", {{"range", "2"}}, false},
-        {"RRT (range 2) + simplifyMax", "rrt", {{"range", "2"}}, true},
-        {"RRTConnect (range 2)", "rrt-connect", {{"range", "2"}}, false},
-        {"RRTConnect (range 2) + simplifyMax", "rrt-connect", {{"range", "2"}}, true},
-        {"RRTConnect (auto range)", "rrt-connect", {}, false},
-        {"RRTConnect (auto) + simplifyMax", "rrt-connect", {}, true},
-        {"BGO-RRT (mu 2, alpha 2)", "bgo-rrt", thesis, false},
-        {"BGO-RRT-Connect (root)", "bgo-rrt-connect", thesis, false},
-        {"BGO-RRT-Connect (nearest)", "bgo-rrt-connect",
-         {{"range", "2"}, {"attraction", "2"}, {"attraction_target", "nearest"}}, false},
-        {"BGO-RRT-Connect (root, no spline)", "bgo-rrt-connect",
-         {{"range", "2"}, {"attraction", "2"}, {"smooth", "false"}}, false},
-        {"BGO-RRT-Connect (thesis: no tighten)", "bgo-rrt-connect",
-         {{"range", "2"}, {"attraction", "2"}, {"tighten", "false"}}, false},
-        {"BGO-RRT (thesis: no tighten)", "bgo-rrt", {{"range", "2"}, {"attraction", "2"}, {"tighten", "false"}},
-         false},
-    };
-
-    try
+    Problem boxProblem(const std::string &file, const std::string &name, double timeLimit)
     {
-        const bgonav::Scenario t3 = bgonav::loadScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/t3_bidirectional.yaml");
-        run({"T3 (maps/t3_bidirectional.yaml)", worldOf(t3), t3.planningRadius(), t3.start.head<2>(), t3.goal.head<2>(),
-             5.0, "shortest ~114.8 m (visibility graph, per the map file's comment)"},
-            configs, runs);
-    }
-    catch (const std::exception &e)
-    {
-        std::printf("T3 skipped: %s\n", e.what());
+        const bgonav::Scenario sc = bgonav::loadScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/" + file);
+        Problem p{name + " (maps/" + file + ")", worldOf(sc), sc.planningRadius(), sc.start.head<2>(), sc.goal.head<2>(),
+                  timeLimit, "", std::nan("")};
+        const double upper = bgonav::shortestPathLength2D(*p.world, sc.start, sc.goal, p.radius);
+        const double lower = bgonav::shortestPathLowerBound2D(*p.world, sc.start, sc.goal, p.radius);
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "visibility graph on the boxes grown by the radius: feasible path %.2f m (upper bound, 'vs ref' "
+                      "uses it), lower bound %.2f m; straight line %.2f m",
+                      upper, lower, (p.goal - p.start).norm());
+        p.reference = text;
+        p.referenceLength = upper;
+        return p;
     }
 
-    try
+    Problem trapProblem()
     {
-        // den312d, scenario line 'bucket 31: (60,12) -> (63,76), octile optimum 125.971'.
-        const std::string map = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/dao/den312d.map";
-        const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(map, 1.0);
-        const Eigen::Vector2d a = bgonav::movingAiCellCenter(grid, 60, 12), b = bgonav::movingAiCellCenter(grid, 63, 76);
-        const std::string yaml = "/tmp/bgonav_planner_benchmark_den312d.yaml";
-        std::ofstream(yaml) << "map: {movingai: " << map << "}\nuav: {radius: 0.25}\ninflation: 0\nstart: [" << a.x()
-                            << ", " << a.y() << "]\ngoal: [" << b.x() << ", " << b.y() << "]\n";
-        const bgonav::Scenario den = bgonav::loadScenario(yaml);
-        run({"Moving AI dao/den312d (scen bucket 31)", worldOf(den), den.planningRadius(), den.start.head<2>(),
-             den.goal.head<2>(), 5.0, "octile grid optimum 125.97 cells (8-connected, point robot; not any-angle)"},
-            configs, runs);
-    }
-    catch (const std::exception &e)
-    {
-        std::printf("Moving AI skipped: %s\n", e.what());
-    }
-
-    // The completeness mechanism: a U trap around the start opening away from the goal.
-    {
+        // A U trap around the start opening away from the goal (the completeness mechanism).
         bgonav::Bounds bounds;
         bounds.min = {0, 0, 0};
         bounds.max = {100, 100, 0};
@@ -280,18 +343,152 @@ int main(int argc, char **argv)
         trap[2].min = {4, 30, 0};
         trap[2].max = {24, 32, 1};
         auto world = std::make_shared<const bgonav::World>(2, bounds, trap);
-        const std::vector<Config> trapConfigs{
-            {"RRT (range 2)", "rrt", {{"range", "2"}}, false},
-            {"RRTConnect (range 2)", "rrt-connect", {{"range", "2"}}, false},
-            {"BGO-RRT decay 0.5 (default)", "bgo-rrt", thesis, false},
-            {"BGO-RRT decay 1 (mechanism off)", "bgo-rrt", {{"range", "2"}, {"attraction", "2"}, {"attraction_decay", "1"}}, false},
-            {"BGO-RRT-Connect decay 0.5 (default)", "bgo-rrt-connect", thesis, false},
-            {"BGO-RRT-Connect decay 1 (off)", "bgo-rrt-connect",
-             {{"range", "2"}, {"attraction", "2"}, {"attraction_decay", "1"}}, false},
-        };
-        run({"U trap around (20,50), opening at x<4, goal (80,50)", world, 0.5, {20, 50}, {80, 50}, 1.0,
-             "none computed"},
-            trapConfigs, std::min(runs, 20));
+        return {"U trap around (20,50), opening at x<4, goal (80,50)", world, 0.5, {20, 50}, {80, 50}, 1.0,
+                "none computed", std::nan("")};
     }
+
+    /** Vertex counts of BGO-RRT-Connect by attraction_decay and attraction_target against RRTConnect at the same
+        range and at auto range, on T1, T2, T3 and the U trap: the evidence for the defaults. */
+    void sweep(int runs)
+    {
+        std::vector<Config> configs{{"RRTConnect (range 2)", "rrt-connect", {{"range", "2"}}, false},
+                                    {"RRTConnect (auto range)", "rrt-connect", {}, false}};
+        for (const char *target : {"root", "nearest"})
+            for (const char *decay : {"0.5", "0.8", "0.9", "1"})
+                configs.push_back({std::string("BGO-RRT-Connect ") + target + " decay " + decay,
+                                   "bgo-rrt-connect",
+                                   {{"range", "2"}, {"attraction", "2"}, {"attraction_decay", decay},
+                                    {"attraction_target", target}, {"prune", "false"}, {"smooth", "false"}},
+                                   false});
+        for (const char *decay : {"0.5", "0.8", "0.9", "1"})
+            configs.push_back({std::string("BGO-RRT decay ") + decay, "bgo-rrt",
+                               {{"range", "2"}, {"attraction", "2"}, {"attraction_decay", decay}, {"prune", "false"},
+                                {"smooth", "false"}},
+                               false});
+        std::vector<Problem> problems{boxProblem("t1_narrow_corridor.yaml", "T1", 5.0),
+                                      boxProblem("t2_complex_obstacles.yaml", "T2", 5.0),
+                                      boxProblem("t3_bidirectional.yaml", "T3", 5.0), trapProblem()};
+        std::vector<std::vector<Row>> all;
+        for (const auto &p : problems)
+            all.push_back(run(p, configs, p.referenceLength > 0. ? runs : std::min(runs, 20), false));
+        std::printf("\n== sweep: median tree vertices (success/runs), trees only (prune and smooth off), %d runs; U trap "
+                    "%d runs, 1 s limit\n%-36s %12s %12s %12s %12s\n",
+                    runs, std::min(runs, 20), "planner", "T1", "T2", "T3", "U trap");
+        for (std::size_t c = 0; c < configs.size(); ++c)
+        {
+            std::printf("%-36s", configs[c].label.c_str());
+            for (std::size_t p = 0; p < problems.size(); ++p)
+            {
+                const Row &row = all[p][c];
+                char cell[32];
+                std::snprintf(cell, sizeof cell, "%.0f (%d/%zu)", median(row.vertices), row.success, row.times.size());
+                std::printf(" %12s", cell);
+            }
+            std::printf("\n");
+        }
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    ompl::RNG::setSeed(42);
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const bool sweepOnly = argc > 1 && std::string(argv[1]) == "sweep";
+    const int runArg = sweepOnly ? 2 : 1;
+    const int runs = argc > runArg ? std::max(1, std::atoi(argv[runArg])) : 50;
+    if (sweepOnly)
+    {
+        sweep(runs);
+        return 0;
+    }
+
+    const std::vector<std::pair<std::string, std::string>> thesis{{"range", "2"}, {"attraction", "2"}};
+    auto with = [&](std::vector<std::pair<std::string, std::string>> extra)
+    {
+        auto p = thesis;
+        p.insert(p.end(), extra.begin(), extra.end());
+        return p;
+    };
+    const std::vector<Config> configs{
+        {"RRT (range 2)", "rrt", {{"range", "2"}}, false},
+        {"RRT (range 2) + simplifyMax", "rrt", {{"range", "2"}}, true},
+        {"RRTConnect (range 2)", "rrt-connect", {{"range", "2"}}, false},
+        {"RRTConnect (range 2) + simplifyMax", "rrt-connect", {{"range", "2"}}, true},
+        {"RRTConnect (auto range)", "rrt-connect", {}, false},
+        {"RRTConnect (auto) + simplifyMax", "rrt-connect", {}, true},
+        {"BGO-RRT (mu 2, alpha 2)", "bgo-rrt", thesis, false},
+        {"BGO-RRT-Connect (mu 2, alpha 2)", "bgo-rrt-connect", thesis, false},
+        {"BGO-RRT-Connect (target nearest)", "bgo-rrt-connect", with({{"attraction_target", "nearest"}}), false},
+        {"BGO-RRT-Connect (tree only)", "bgo-rrt-connect", with({{"prune", "false"}, {"smooth", "false"}}), false},
+        {"BGO-RRT-Connect (prune only)", "bgo-rrt-connect", with({{"tighten", "false"}, {"smooth", "false"}}), false},
+        {"BGO-RRT-Connect (prune + tighten)", "bgo-rrt-connect", with({{"smooth", "false"}}), false},
+        {"BGO-RRT-Connect (thesis: no tighten)", "bgo-rrt-connect", with({{"tighten", "false"}}), false},
+        {"BGO-RRT (thesis: no tighten)", "bgo-rrt", with({{"tighten", "false"}}), false},
+    };
+    const std::string bgo = "BGO-RRT-Connect (mu 2, alpha 2)";
+
+    try
+    {
+        const Problem t3 = boxProblem("t3_bidirectional.yaml", "T3", 5.0);
+        const auto rows = run(t3, configs, runs);
+        compare(t3, configs, rows, bgo, "RRTConnect (range 2) + simplifyMax");
+        compare(t3, configs, rows, bgo, "RRTConnect (auto) + simplifyMax");
+    }
+    catch (const std::exception &e)
+    {
+        std::printf("T3 skipped: %s\n", e.what());
+    }
+
+    try
+    {
+        // den312d, scenario line 'bucket 31: (60,12) -> (63,76)', read from the .scen file with its optimum.
+        const std::string dir = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/dao/";
+        const std::string map = dir + "den312d.map";
+        double octile = std::nan("");
+        {
+            std::ifstream scen(dir + "den312d.map.scen");
+            std::string line;
+            while (std::getline(scen, line))
+            {
+                int bucket, w, h, sx, sy, gx, gy;
+                char name[256];
+                double opt;
+                if (std::sscanf(line.c_str(), "%d %255s %d %d %d %d %d %d %lf", &bucket, name, &w, &h, &sx, &sy, &gx,
+                                &gy, &opt) == 9 &&
+                    sx == 60 && sy == 12 && gx == 63 && gy == 76)
+                    octile = opt;
+            }
+        }
+        const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(map, 1.0);
+        const Eigen::Vector2d a = bgonav::movingAiCellCenter(grid, 60, 12), b = bgonav::movingAiCellCenter(grid, 63, 76);
+        const std::string yaml = "/tmp/bgonav_planner_benchmark_den312d.yaml";
+        std::ofstream(yaml) << "map: {movingai: " << map << "}\nuav: {radius: 0.25}\ninflation: 0\nstart: [" << a.x()
+                            << ", " << a.y() << "]\ngoal: [" << b.x() << ", " << b.y() << "]\n";
+        const bgonav::Scenario den = bgonav::loadScenario(yaml);
+        char text[256];
+        std::snprintf(text, sizeof text,
+                      "octile optimum %.3f cells from the .scen line (8-connected grid, point robot). It is NOT the "
+                      "any-angle optimum, which is shorter, so 'vs ref' may be negative",
+                      octile);
+        const Problem p{"Moving AI dao/den312d (scen bucket 31, cells 1 m)", worldOf(den), den.planningRadius(),
+                        den.start.head<2>(), den.goal.head<2>(), 5.0, text, octile};
+        const auto rows = run(p, configs, runs);
+        compare(p, configs, rows, bgo, "RRTConnect (range 2) + simplifyMax");
+        compare(p, configs, rows, bgo, "RRTConnect (auto) + simplifyMax");
+    }
+    catch (const std::exception &e)
+    {
+        std::printf("Moving AI skipped: %s\n", e.what());
+    }
+
+    const std::vector<Config> trapConfigs{
+        {"RRT (range 2)", "rrt", {{"range", "2"}}, false},
+        {"RRTConnect (range 2)", "rrt-connect", {{"range", "2"}}, false},
+        {"BGO-RRT (default decay)", "bgo-rrt", thesis, false},
+        {"BGO-RRT decay 1 (mechanism off)", "bgo-rrt", with({{"attraction_decay", "1"}}), false},
+        {"BGO-RRT-Connect (default decay)", "bgo-rrt-connect", thesis, false},
+        {"BGO-RRT-Connect decay 1 (off)", "bgo-rrt-connect", with({{"attraction_decay", "1"}}), false},
+    };
+    run(trapProblem(), trapConfigs, std::min(runs, 20));
     return 0;
 }

@@ -152,8 +152,74 @@ TEST(BSpline, RepairsACurveThatWouldCutAnObstacleCorner)
     }
     ASSERT_TRUE(plainHits);
     EXPECT_TRUE(bgonav::clampedBSplineSmooth(path));
-    EXPECT_GT(path.getStateCount(), 3u);
     EXPECT_TRUE(world.pathFree(path));
+    // The repair made the corner a triple control point, which the curve interpolates: a sample sits on it.
+    bool throughCorner = false;
+    for (const auto *st : path.getStates())
+        throughCorner = throughCorner || dist(positionOf(SpaceKind::R2, st), {20.01, 10.01, 0}) < 1e-9;
+    EXPECT_TRUE(throughCorner);
+}
+
+TEST(BSpline, AdaptiveSamplingIsValidEndsExactlyAndNeedsFewerStatesThanDense)
+{
+    for (SpaceKind kind : {SpaceKind::R2, SpaceKind::R3})
+    {
+        Scene s = referenceSetup(kind);
+        for (int run = 0; run < 10; ++run)
+        {
+            og::PathGeometric polyline = rawRRTConnectPath(s, 2.);
+            bgonav::greedyPrune(polyline);
+            if (polyline.getStateCount() < 3)
+                continue;
+            og::PathGeometric adaptive(polyline), dense(polyline);
+            bgonav::BSplineOptions denseOptions;
+            denseOptions.maxChordLength = polyline.length() / 200.;
+            denseOptions.chordTolerance = 1e-4;
+            ASSERT_TRUE(bgonav::clampedBSplineSmooth(adaptive));
+            ASSERT_TRUE(bgonav::clampedBSplineSmooth(dense, {}, denseOptions));
+            std::string why;
+            EXPECT_TRUE(s.world->pathFree(adaptive, &why)) << kindName(kind) << ": " << why;
+            EXPECT_TRUE(s.world->pathFree(dense, &why)) << kindName(kind) << ": " << why;
+            // First and last states are the input's, bit for bit.
+            EXPECT_TRUE(s.si->getStateSpace()->equalStates(adaptive.getState(0), polyline.getState(0)));
+            EXPECT_TRUE(s.si->getStateSpace()->equalStates(adaptive.getStates().back(), polyline.getStates().back()));
+            EXPECT_LT(adaptive.getStateCount(), dense.getStateCount());
+            // Same curve: the coarse polyline is at most slightly shorter than the dense one (chords under-run arcs)
+            // and both are no longer than the input polyline by more than rounding.
+            EXPECT_NEAR(adaptive.length(), dense.length(), 5e-3 * dense.length());
+        }
+    }
+}
+
+TEST(BSpline, ChordToleranceBoundsTheDistanceFromTheCurve)
+{
+    // An L-shaped control polygon in free space: no repair, so the samples lie on the plain curve.
+    BoxWorld world(SpaceKind::R2, {}, {0, 0, 0}, {40, 40, 0}, 0.);
+    auto si = world.makeSpaceInformation();
+    const std::vector<Eigen::Vector3d> ctrl{{1, 1, 0}, {30, 1, 0}, {30, 30, 0}, {5, 30, 0}};
+    for (double tolerance : {0.5, 0.05, 0.005})
+    {
+        og::PathGeometric path(si);
+        for (const auto &c : ctrl)
+            path.append(stateAt(si, SpaceKind::R2, {c.x(), c.y(), 0}).get());
+        bgonav::BSplineOptions options;
+        options.chordTolerance = tolerance;
+        options.maxSampleTurn = 180.;
+        ASSERT_TRUE(bgonav::clampedBSplineSmooth(path, {}, options));
+        // Every chord midpoint is close to the curve: the distance to a dense evaluation of it.
+        double worst = 0.;
+        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        {
+            const P3 a = positionOf(SpaceKind::R2, path.getState(i)), b = positionOf(SpaceKind::R2, path.getState(i + 1));
+            const Eigen::Vector3d mid(0.5 * (a.x + b.x), 0.5 * (a.y + b.y), 0.);
+            double nearest = 1e9;
+            for (int k = 0; k <= 20000; ++k)
+                nearest = std::min(nearest, (bgonav::evaluateClampedBSpline(ctrl, 3, k / 20000.) - mid).norm());
+            worst = std::max(worst, nearest);
+        }
+        // The criterion is tested at the parameter midpoint; allow a factor 2 for the chord midpoint.
+        EXPECT_LE(worst, 2. * tolerance + 2e-3) << "tolerance " << tolerance;
+    }
 }
 
 TEST(Kinematics, TreeAndFinalPathRespectTurnLengthAndClimbLimits)

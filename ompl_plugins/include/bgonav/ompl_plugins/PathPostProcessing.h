@@ -35,29 +35,41 @@ namespace bgonav
                         const ompl::base::PlannerTerminationCondition &ptc =
                             ompl::base::plannerNonTerminatingCondition());
 
-    /** \brief Options of clampedBSplineSmooth(). */
+    /** \brief Options of clampedBSplineSmooth(). The curve is sampled adaptively: each span is halved until every
+        piece is within chordTolerance of the curve at its parameter midpoint, turns by at most maxSampleTurn
+        between its halves and is no longer than maxChordLength. Straight spans (collinear control points, as next
+        to a triple control point) become one chord. */
     struct BSplineOptions
     {
-        /** \brief Longest chord between consecutive sampled states; 0 = polyline length / 100. */
+        /** \brief Longest chord between consecutive sampled states; 0 = no limit. */
         double maxChordLength{0.};
+        /** \brief Largest distance between a chord and the curve at its parameter midpoint; 0 = auto, 2e-4 of the
+            polyline length (0.023 m on a 115 m path). */
+        double chordTolerance{0.};
+        /** \brief Largest turn in degrees between the two halves of a chord; capped at half the max turn angle
+            constraint when that is on. */
+        double maxSampleTurn{10.};
         /** \brief Upper bound on repair rounds (each raises some control-point multiplicity). */
         unsigned int maxRepairRounds{64};
     };
 
     /** \brief Clamped (open uniform) cubic B-spline of thesis §3.2.3 / NOTES §8 through the path's vertices as
-        control points, evaluated with the Cox–de Boor recursion and sampled densely into states. The curve
-        starts at the first state and ends at the last.
+        control points, evaluated span by span with de Boor's algorithm and sampled adaptively (BSplineOptions)
+        into states. The curve starts at the first state and ends at the last (both copied exactly).
 
         Validity is guaranteed, not hoped for: every chord between consecutive samples must pass
         `si->checkMotion`, satisfy the climb-angle limit, and every sampled vertex the turn-angle limit.
         Where a chord fails, the control points that shape that span get a higher multiplicity (up to 3).
         A triple control point makes the curve pass through it and the spans next to it lie on the
         polyline's own segments, so repeated repair converges to the (valid) input polyline locally while
-        staying smooth elsewhere. If it still fails (e.g. a discretising motion validator disagreeing with
+        staying smooth elsewhere. A repair round re-checks only the chords it changed: spans are evaluated
+        from their own control points and knots, so an untouched span gives bit-identical states, whose
+        checkMotion answers are remembered. If it still fails (e.g. a discretising motion validator disagreeing with
         itself on sub-segments), or ptc fires, the path is left unchanged and false is returned.
 
         Orientation of SE2/SE3 states is interpolated along the input path; only positions are fitted.
-        The minimum segment length is not applied to the samples (they are dense by design). */
+        The minimum segment length is not applied to the samples (they are dense by design). Implemented in
+        BSplineSmoothing.cpp. */
     bool clampedBSplineSmooth(ompl::geometric::PathGeometric &path, const KinematicConstraints &constraints = {},
                               const BSplineOptions &options = {},
                               const ompl::base::PlannerTerminationCondition &ptc =
