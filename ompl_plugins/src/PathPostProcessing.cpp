@@ -22,6 +22,36 @@ namespace
         return p;
     }
 
+
+    /** Removes every interior vertex whose neighbours are joined by a valid straight motion that keeps the
+        kinematic constraints (as greedyPrune tests them), scanning forward once: O(n) motion checks, against
+        greedyPrune's O(n^2). Tightening leaves such vertices (a cut point that lines up with the next one). */
+    void dropRedundantVertices(og::PathGeometric &path, const bgonav::KinematicConstraints &constraints,
+                               const bgonav::PositionAccess &access, const ob::PlannerTerminationCondition &ptc)
+    {
+        const ob::SpaceInformationPtr &si = path.getSpaceInformation();
+        std::vector<ob::State *> &s = path.getStates();
+        std::size_t i = 1;
+        while (i + 1 < s.size() && !ptc)
+        {
+            bool allowed = true;
+            if (constraints.any())
+            {
+                const Eigen::Vector3d a = access.get(s[i - 1]), b = access.get(s[i + 1]);
+                allowed = constraints.segmentAllowed(a, b, i + 2 == s.size()) &&
+                          (i < 2 || constraints.turnAllowed(access.get(s[i - 2]), a, b)) &&
+                          (i + 2 >= s.size() || constraints.turnAllowed(a, b, access.get(s[i + 2])));
+            }
+            if (allowed && si->checkMotion(s[i - 1], s[i + 1]))
+            {
+                si->freeState(s[i]);
+                s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
+                // s[i] is now the old s[i + 1]: test it against its new predecessor
+            }
+            else
+                ++i;
+        }
+    }
 }  // namespace
 
 bool bgonav::greedyPrune(og::PathGeometric &path, const KinematicConstraints &constraints,
@@ -171,10 +201,11 @@ bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints 
             s.insert(s.begin() + static_cast<std::ptrdiff_t>(i) + 1, nq);
             ++i;  // continue after Q; the next corner sees Q as its predecessor
         }
-        greedyPrune(path, constraints, ptc);
+        dropRedundantVertices(path, constraints, access, ptc);
         if (before - path.length() < resolution)
             break;
     }
+
     si->freeState(p);
     si->freeState(q);
     return completed && !ptc;
