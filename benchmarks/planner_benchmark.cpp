@@ -360,6 +360,11 @@ namespace
                                    {{"range", "2"}, {"attraction", "2"}, {"attraction_decay", decay},
                                     {"attraction_target", target}, {"prune", "false"}, {"smooth", "false"}},
                                    false});
+        for (const char *target : {"root", "nearest"})
+            configs.push_back({std::string("BGO-RRT-Connect ") + target + " 0.5, goal_bias 0", "bgo-rrt-connect",
+                               {{"range", "2"}, {"attraction", "2"}, {"attraction_target", target},
+                                {"goal_bias", "0"}, {"prune", "false"}, {"smooth", "false"}},
+                               false});
         for (const char *decay : {"0.5", "0.8", "0.9", "1"})
             configs.push_back({std::string("BGO-RRT decay ") + decay, "bgo-rrt",
                                {{"range", "2"}, {"attraction", "2"}, {"attraction_decay", decay}, {"prune", "false"},
