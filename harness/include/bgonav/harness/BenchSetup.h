@@ -1,0 +1,38 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+#include <ompl/base/Planner.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include "bgonav/harness/PlanRunner.h"
+#include "bgonav/world/Scenario.h"
+#include "bgonav/world/World.h"
+
+namespace bgonav
+{
+    /** \brief The planning problem of a scenario as OMPL sees it: a RealVectorStateSpace of the scenario's dimension
+        and bounds, the world's exact validity checker and motion validator at `radius` (useWorld), and start and
+        goal as GoalState with OMPL's default threshold, built the same way PlanRunner builds it (so seeds mean
+        the same in `bgonav plan` and `bgonav bench`). Throws InputError when start or goal is not valid at that
+        radius (field "start" / "goal"). */
+    std::shared_ptr<ompl::geometric::SimpleSetup> makeScenarioSetup(const Scenario &scenario,
+                                                                   std::shared_ptr<const World> world, double radius,
+                                                                   const Eigen::Vector3d &start,
+                                                                   const Eigen::Vector3d &goal);
+
+    /** \brief Sets planner parameter key to value with an explanation on failure. When the planner has no such
+        parameter: InputError(file, field, "... its parameters are: ...") if mustExist, else nothing happens (a
+        scenario's `planner:` block gives defaults for several planners). A value that does not read as a number
+        where the parameter holds one, or a value the planner refuses, is an InputError naming it. */
+    void applyPlannerParam(ompl::base::Planner &planner, const std::string &plannerName, const std::string &key,
+                           const std::string &value, bool mustExist, const std::string &file,
+                           const std::string &field);
+
+    /** \brief Reseeds OMPL's process-wide seed generator (seed >= 1) without OMPL's "already started" error
+        message: every RNG created afterwards (planners, samplers, simplifiers) depends only on this seed and on the
+        order in which they are created. */
+    void reseedOmpl(std::uint32_t seed);
+}  // namespace bgonav

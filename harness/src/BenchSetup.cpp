@@ -1,0 +1,141 @@
+#include "bgonav/harness/BenchSetup.h"
+
+#include <stdexcept>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "bgonav/ompl_plugins/WorldValidity.h"
+#include "bgonav/world/Errors.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    bool readsAsNumber(const std::string &text)
+    {
+        if (text.empty())
+            return false;
+        try
+        {
+            std::size_t used = 0;
+            std::stod(text, &used);
+            return used == text.size();
+        }
+        catch (const std::exception &)
+        {
+            return false;
+        }
+    }
+
+    /** Keeps the first warning or error OMPL logs while installed: a refused parameter explains itself that way. */
+    class FirstOmplMessage : public ompl::msg::OutputHandler
+    {
+    public:
+        FirstOmplMessage() : previous_(ompl::msg::getOutputHandler())
+        {
+            ompl::msg::useOutputHandler(this);
+        }
+        ~FirstOmplMessage() override
+        {
+            ompl::msg::useOutputHandler(previous_);
+        }
+        FirstOmplMessage(const FirstOmplMessage &) = delete;
+        FirstOmplMessage &operator=(const FirstOmplMessage &) = delete;
+
+        void log(const std::string &text, ompl::msg::LogLevel level, const char *, int) override
+        {
+            if (level >= ompl::msg::LOG_WARN && text_.empty())
+                text_ = text;
+        }
+        const std::string &text() const { return text_; }
+
+    private:
+        ompl::msg::OutputHandler *previous_;
+        std::string text_;
+    };
+}  // namespace
+
+std::shared_ptr<og::SimpleSetup> bgonav::makeScenarioSetup(const Scenario &scenario, std::shared_ptr<const World> world,
+                                                          double radius, const Eigen::Vector3d &start,
+                                                          const Eigen::Vector3d &goal)
+{
+    const int dimension = scenario.dimension;
+    auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
+    ob::RealVectorBounds bounds(dimension);
+    for (int i = 0; i < dimension; ++i)
+    {
+        bounds.setLow(i, scenario.bounds.min[i]);
+        bounds.setHigh(i, scenario.bounds.max[i]);
+    }
+    space->setBounds(bounds);
+
+    auto setup = std::make_shared<og::SimpleSetup>(space);
+    const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+    useWorld(si, std::move(world), radius);
+
+    ob::ScopedState<> startState(space), goalState(space);
+    for (int i = 0; i < dimension; ++i)
+    {
+        startState[i] = start[i];
+        goalState[i] = goal[i];
+    }
+    if (!si->isValid(startState.get()))
+        throw InputError(scenario.file, "start", "not valid (out of bounds or within the planning radius of an obstacle)");
+    if (!si->isValid(goalState.get()))
+        throw InputError(scenario.file, "goal", "not valid (out of bounds or within the planning radius of an obstacle)");
+    setup->setStartAndGoalStates(startState, goalState);
+    return setup;
+}
+
+void bgonav::applyPlannerParam(ob::Planner &planner, const std::string &plannerName, const std::string &key,
+                               const std::string &value, bool mustExist, const std::string &file,
+                               const std::string &field)
+{
+    auto &params = planner.params();
+    if (!params.hasParam(key))
+    {
+        if (!mustExist)
+            return;
+        std::vector<std::string> names;
+        params.getParamNames(names);
+        std::string list;
+        for (const auto &name : names)
+            list += (list.empty() ? "" : ", ") + name;
+        throw InputError(file, field,
+                         "planner '" + plannerName + "' has no parameter '" + key + "'; its parameters are: " + list);
+    }
+    if (readsAsNumber(params[key].getValue()) && !readsAsNumber(value))
+        throw InputError(file, field, "expected a number, got '" + value + "'");
+    bool accepted = false;
+    std::string why;
+    {
+        FirstOmplMessage log;
+        try
+        {
+            accepted = params.setParam(key, value);
+        }
+        catch (const std::exception &e)
+        {
+            why = e.what();
+        }
+        if (why.empty())
+            why = log.text();
+    }
+    if (!accepted)
+        throw InputError(file, field, "planner '" + plannerName + "' refused the value '" + value + "'" +
+                                          (why.empty() ? std::string() : ": " + why));
+}
+
+void bgonav::reseedOmpl(std::uint32_t seed)
+{
+    if (seed == 0)
+        throw std::invalid_argument("reseedOmpl: OMPL cannot use seed 0");
+    const auto level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(seed);
+    ompl::msg::setLogLevel(level);
+}
