@@ -154,13 +154,14 @@ const ob::State *bgonav::BGORRTConnect::attractionTarget(const Motion *nmotion, 
 }
 
 bgonav::BGORRTConnect::GrowState bgonav::BGORRTConnect::growTree(TreeData &tree, TreeGrowingInfo &tgi,
-                                                                 Motion *rmotion, bool attract)
+                                                                 Motion *rmotion, bool attract, Motion *nearest)
 {
-    Motion *nmotion = tree->nearest(rmotion);
+    Motion *nmotion = nearest ? nearest : tree->nearest(rmotion);
     const double mu = settings_.getRange();
     bool reach = true;
     ob::State *dstate = rmotion->state;
     const double d = si_->distance(nmotion->state, rmotion->state);
+    tgi.nearestDistance = d;
     if (d > mu)
     {
         si_->getStateSpace()->interpolate(nmotion->state, rmotion->state, mu / d, tgi.xstate);
@@ -293,8 +294,16 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
         si_->copyState(rstate, addedMotion->state);
         tgi.start = !tgi.start;
         GrowState gsc = ADVANCED;
+        Motion *knownNearest = nullptr;
         while (gsc == ADVANCED && !ptc)
-            gsc = growTree(otherTree, tgi, rmotion, false);
+        {
+            gsc = growTree(otherTree, tgi, rmotion, false, knownNearest);
+            // Every node of the tree is at least nearestDistance from the target (that node was the nearest);
+            // a new node strictly closer is therefore the nearest one, exactly what the next query would return.
+            knownNearest = nullptr;
+            if (gsc == ADVANCED && si_->distance(tgi.xmotion->state, rmotion->state) < tgi.nearestDistance)
+                knownNearest = tgi.xmotion;
+        }
         // Restore the side even if the connect was TRAPPED (fixed in OMPL after 1.5.2).
         tgi.start = !tgi.start;
 

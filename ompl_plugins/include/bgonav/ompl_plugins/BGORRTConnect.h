@@ -30,6 +30,10 @@ namespace bgonav
          opposite tree (thesis §4.2 wording; one more nearest-neighbour query per extension).
        - Completeness: one AttractionSchedule per tree (GoalAttraction.h); failed extensions decay w by
          `attraction_decay`, progress toward the target restores it.
+       - The connect loop queries the nearest-neighbour structure only for its first step: after a step toward the
+         target that ends strictly closer to it than the node it grew from (which was the nearest of the whole
+         tree), the new node is the tree's nearest, so the query would return it. Same tree, same path as with
+         the queries; on T3 the queries were 55 % of the solve time (callgrind).
        - Kinematic constraints are enforced on every edge of both trees and at the junction of the two trees
          (turn angle); the goal tree checks its edges in path order, so its constraints hold on the path.
        - Mirrors the RRT-Connect fixes made after OMPL 1.5.2: intermediate states (not used here) cannot be
@@ -102,6 +106,8 @@ namespace bgonav
             ompl::base::State *xstate;
             Motion *xmotion;
             bool start;
+            /** \brief Distance from the tree node the last step grew from to the target of that step. */
+            double nearestDistance{std::numeric_limits<double>::infinity()};
         };
 
         enum GrowState
@@ -117,8 +123,10 @@ namespace bgonav
         {
             return si_->distance(a->state, b->state);
         }
-        /** \brief One step of tree toward rmotion; attracted when `attract` (the extension step). */
-        GrowState growTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion, bool attract);
+        /** \brief One step of tree toward rmotion; attracted when `attract` (the extension step). `nearest`, when
+            given, must be the tree's nearest node to rmotion (the connect loop knows it; see solve()). */
+        GrowState growTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion, bool attract,
+                           Motion *nearest = nullptr);
         /** \brief Kinematic test of the edge between from (a tree node) and to (its new child), in path order. */
         bool edgeAllowed(const Motion *from, const ompl::base::State *to) const;
         /** \brief Turn at the junction of the two trees (startMotion and goalMotion hold the same state). */
