@@ -1,0 +1,322 @@
+// How planning cost grows with the map: solve time and peak memory of BGO-RRT-Connect, RRTConnect and lattice A*
+//   (a) as a random grid map grows from 64x64 to 1024x1024 cells (10 % of the cells blocked, i.i.d., fixed seed;
+//       1 cell = 1 m; start and goal near opposite corners; planning radius 1 mm as on the Moving AI maps; A* on the
+//       cell-centre lattice, resolution 1 m), and
+//   (b) as the number of obstacles grows in a 1000 m x 1000 m box world (10 ... 10000 boxes with sides of 2-6 m at
+//       random positions, fixed seed; planning radius 0.5 m; A* resolution 5 m, so its lattice stays the same and
+//       only the collision checks get dearer).
+// Every measurement runs in a forked child process, which resets its peak-RSS counter (/proc/self/clear_refs) after
+// building the planner: "peak RSS" is VmHWM minus VmRSS at the start of solve(), i.e. the memory the solve itself
+// added at its peak (whole pages, allocator slack included). Time is steady_clock around Planner::solve().
+// The growth exponent is the least-squares slope of log(median time) against log(cells) or log(boxes).
+//
+// usage: scaling_benchmark [--quick] [--runs N] [--time-limit S] [--out FILE.md]
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/Console.h>
+
+#include "bgonav/harness/BenchSetup.h"
+#include "bgonav/ompl_plugins/PlannerRegistry.h"
+#include "bgonav/world/OccupancyGrid.h"
+#include "bgonav/world/Scenario.h"
+
+namespace ob = ompl::base;
+
+namespace
+{
+    struct Measurement
+    {
+        int solved{0};
+        double seconds{0.0};
+        double peakMB{0.0};
+        double vertices{0.0};
+    };
+
+    long statusKb(const char *key)
+    {
+        std::ifstream in("/proc/self/status");
+        std::string line;
+        const std::size_t n = std::strlen(key);
+        while (std::getline(in, line))
+            if (line.compare(0, n, key) == 0)
+                return std::atol(line.c_str() + n);
+        return -1;
+    }
+
+    struct Problem
+    {
+        bgonav::Scenario scenario;
+        std::shared_ptr<const bgonav::World> world;
+        double radius{0.0};
+        std::string astarResolution;
+    };
+
+    /** One planning run in a child process (fresh heap accounting; a crash or hang cannot take the table down). */
+    Measurement measure(const Problem &problem, const std::string &planner, double timeLimit, std::uint32_t seed)
+    {
+        int fds[2];
+        if (::pipe(fds) != 0)
+            return {};
+        const pid_t pid = ::fork();
+        if (pid == 0)
+        {
+            ::close(fds[0]);
+            Measurement m;
+            try
+            {
+                bgonav::reseedOmpl(seed);
+                auto setup = bgonav::makeScenarioSetup(problem.scenario, problem.world, problem.radius,
+                                                       problem.scenario.start, problem.scenario.goal);
+                ob::PlannerPtr p = bgonav::allocatePlanner(planner, setup->getSpaceInformation());
+                if (planner == "astar")
+                    bgonav::applyPlannerParam(*p, planner, "resolution", problem.astarResolution, true, "", "resolution");
+                setup->setPlanner(p);
+                setup->setup();
+                std::ofstream("/proc/self/clear_refs") << "5";  // reset VmHWM to the current RSS
+                const long before = statusKb("VmRSS:");
+                const auto t0 = std::chrono::steady_clock::now();
+                const ob::PlannerStatus status = p->solve(ob::timedPlannerTerminationCondition(timeLimit));
+                m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                m.peakMB = double(statusKb("VmHWM:") - before) / 1024.0;
+                m.solved = status == ob::PlannerStatus::EXACT_SOLUTION ? 1 : 0;
+                ob::PlannerData data(setup->getSpaceInformation());
+                p->getPlannerData(data);
+                m.vertices = double(data.numVertices());
+            }
+            catch (const std::exception &e)
+            {
+                std::cerr << "child: " << e.what() << std::endl;
+                m.solved = -1;
+            }
+            [[maybe_unused]] auto written = ::write(fds[1], &m, sizeof m);
+            ::_exit(0);
+        }
+        ::close(fds[1]);
+        Measurement m;
+        m.solved = -1;
+        if (pid > 0 && ::read(fds[0], &m, sizeof m) != ssize_t(sizeof m))
+            m.solved = -1;
+        ::close(fds[0]);
+        if (pid > 0)
+            ::waitpid(pid, nullptr, 0);
+        return m;
+    }
+
+    Problem randomGrid(int n, std::uint64_t seed)
+    {
+        bgonav::OccupancyGrid grid;
+        grid.width = grid.height = n;
+        grid.occupied.assign(std::size_t(n) * n, 0);
+        std::mt19937_64 rng(seed);
+        std::bernoulli_distribution blocked(0.10);
+        for (auto &cell : grid.occupied)
+            cell = blocked(rng) ? 1 : 0;
+        for (int c : {1, n - 2})  // keep the 3x3 neighbourhoods of start (1,1) and goal (n-2,n-2) free
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    grid.occupied[std::size_t(c + dy) * n + (c + dx)] = 0;
+        Problem p;
+        p.scenario.dimension = 2;
+        p.scenario.bounds = grid.bounds();
+        p.scenario.boxes = bgonav::mergeOccupiedCells(grid);
+        const Eigen::Vector2d s = grid.cellCenter(1, 1), g = grid.cellCenter(n - 2, n - 2);
+        p.scenario.start = {s.x(), s.y(), 0.0};
+        p.scenario.goal = {g.x(), g.y(), 0.0};
+        p.scenario.uavRadius = 0.0;
+        p.scenario.inflation = 0.0;
+        p.world = std::make_shared<const bgonav::World>(p.scenario.makeWorld());
+        p.radius = 1e-3;
+        p.astarResolution = "1";
+        return p;
+    }
+
+    Problem boxWorld(int boxes, std::uint64_t seed)
+    {
+        Problem p;
+        p.scenario.dimension = 2;
+        p.scenario.bounds.min = {0.0, 0.0, 0.0};
+        p.scenario.bounds.max = {1000.0, 1000.0, 0.0};
+        p.scenario.start = {5.0, 5.0, 0.0};
+        p.scenario.goal = {995.0, 995.0, 0.0};
+        std::mt19937_64 rng(seed);
+        std::uniform_real_distribution<double> position(0.0, 1000.0), side(2.0, 6.0);
+        while (int(p.scenario.boxes.size()) < boxes)
+        {
+            bgonav::Box b;
+            b.min = {position(rng), position(rng), 0.0};
+            b.max = b.min + Eigen::Vector3d(side(rng), side(rng), 0.0);
+            bool nearEnd = false;
+            for (const auto &end : {p.scenario.start, p.scenario.goal})
+                nearEnd = nearEnd || (end.x() > b.min.x() - 10 && end.x() < b.max.x() + 10 && end.y() > b.min.y() - 10 &&
+                                      end.y() < b.max.y() + 10);
+            if (!nearEnd)
+                p.scenario.boxes.push_back(b);
+        }
+        p.scenario.uavRadius = 0.5;
+        p.scenario.inflation = 0.0;
+        p.world = std::make_shared<const bgonav::World>(p.scenario.makeWorld());
+        p.radius = 0.5;
+        p.astarResolution = "5";
+        return p;
+    }
+
+    double median(std::vector<double> v)
+    {
+        if (v.empty())
+            return std::numeric_limits<double>::quiet_NaN();
+        std::sort(v.begin(), v.end());
+        return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+    }
+
+    std::string fmt(const char *pattern, double value)
+    {
+        if (!std::isfinite(value))
+            return "-";
+        char buffer[64];
+        std::snprintf(buffer, sizeof buffer, pattern, value);
+        return buffer;
+    }
+
+    /** Least-squares slope of log(y) on log(x) (NaN with fewer than two points). */
+    double slope(const std::vector<double> &x, const std::vector<double> &y)
+    {
+        std::vector<std::pair<double, double>> points;
+        for (std::size_t i = 0; i < x.size(); ++i)
+            if (std::isfinite(y[i]) && y[i] > 0.0)
+                points.emplace_back(std::log(x[i]), std::log(y[i]));
+        if (points.size() < 2)
+            return std::numeric_limits<double>::quiet_NaN();
+        double mx = 0, my = 0;
+        for (const auto &[a, b] : points)
+            mx += a, my += b;
+        mx /= double(points.size());
+        my /= double(points.size());
+        double sxy = 0, sxx = 0;
+        for (const auto &[a, b] : points)
+            sxy += (a - mx) * (b - my), sxx += (a - mx) * (a - mx);
+        return sxy / sxx;
+    }
+
+    struct Row
+    {
+        std::string family, size, planner;
+        double x{0};  // cells or boxes
+        std::size_t boxes{0};
+        int solved{0}, runs{0};
+        double time{0}, peak{0}, vertices{0};
+    };
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    int runs = 3;
+    double timeLimit = 20.0;
+    bool quick = false;
+    std::string outFile;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string arg = argv[i];
+        if (arg == "--quick")
+            quick = true;
+        else if (arg == "--runs" && i + 1 < argc)
+            runs = std::max(1, std::atoi(argv[++i]));
+        else if (arg == "--time-limit" && i + 1 < argc)
+            timeLimit = std::atof(argv[++i]);
+        else if (arg == "--out" && i + 1 < argc)
+            outFile = argv[++i];
+        else
+        {
+            std::cerr << "usage: scaling_benchmark [--quick] [--runs N] [--time-limit S] [--out FILE.md]\n";
+            return 2;
+        }
+    }
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const std::vector<std::string> planners{"bgo-rrt-connect", "rrt-connect", "astar"};
+    const std::vector<int> sizes = quick ? std::vector<int>{64, 128} : std::vector<int>{64, 128, 256, 512, 1024};
+    const std::vector<int> boxCounts = quick ? std::vector<int>{10, 100} : std::vector<int>{10, 100, 1000, 10000};
+
+    std::vector<Row> rows;
+    auto run = [&](const std::string &family, const std::string &size, double x, const Problem &problem) {
+        for (const auto &planner : planners)
+        {
+            const int count = planner == "astar" ? 1 : runs;  // A* is deterministic
+            std::vector<double> times, peaks, vertices;
+            Row row{family, size, planner, x, problem.scenario.boxes.size()};
+            for (int r = 0; r < count; ++r)
+            {
+                const Measurement m = measure(problem, planner, timeLimit, std::uint32_t(1 + r));
+                ++row.runs;
+                if (m.solved != 1)
+                    continue;
+                ++row.solved;
+                times.push_back(m.seconds);
+                peaks.push_back(m.peakMB);
+                vertices.push_back(m.vertices);
+            }
+            row.time = median(times);
+            row.peak = median(peaks);
+            row.vertices = median(vertices);
+            std::cerr << family << " " << size << " " << planner << ": " << row.solved << "/" << row.runs << ", "
+                      << fmt("%.1f", row.time * 1000) << " ms" << std::endl;
+            rows.push_back(row);
+        }
+    };
+    for (int n : sizes)
+        run("grid", std::to_string(n) + "x" + std::to_string(n), double(n) * n, randomGrid(n, 7));
+    for (int k : boxCounts)
+        run("boxes", "1000 m, " + std::to_string(k) + " boxes", double(k), boxWorld(k, 11));
+
+    std::ostringstream out;
+    out << "Scaling: " << runs << " runs per sampling planner (1 for A*), time limit " << timeLimit
+        << " s, medians of the solved runs.\n\n"
+        << "| family | map | FCL boxes | planner | solved | median time (ms) | median peak RSS added (MB) | median "
+           "graph vertices |\n|---|---|---|---|---|---|---|---|\n";
+    for (const auto &r : rows)
+        out << "| " << r.family << " | " << r.size << " | " << r.boxes << " | " << r.planner << " | " << r.solved << "/"
+            << r.runs << " | " << fmt("%.2f", r.time * 1000) << " | " << fmt("%.2f", r.peak) << " | "
+            << fmt("%.0f", r.vertices) << " |\n";
+    out << "\nGrowth exponent b in time ~ n^b (least squares on log-log; n = cells for grids, boxes for box worlds):\n\n"
+        << "| planner | grid: b vs cells | boxes: b vs boxes | grid: memory b vs cells |\n|---|---|---|---|\n";
+    for (const auto &planner : planners)
+    {
+        std::vector<double> gx, gy, gm, bx, by;
+        for (const auto &r : rows)
+        {
+            if (r.planner != planner)
+                continue;
+            if (r.family == "grid")
+                gx.push_back(r.x), gy.push_back(r.time), gm.push_back(r.peak);
+            else
+                bx.push_back(r.x), by.push_back(r.time);
+        }
+        out << "| " << planner << " | " << fmt("%.2f", slope(gx, gy)) << " | " << fmt("%.2f", slope(bx, by)) << " | "
+            << fmt("%.2f", slope(gx, gm)) << " |\n";
+    }
+    std::cout << out.str();
+    if (!outFile.empty())
+    {
+        std::ofstream file(outFile);
+        file << out.str();
+        if (!file)
+            return 1;
+    }
+    return 0;
+}
