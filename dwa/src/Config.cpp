@@ -51,6 +51,7 @@ namespace bgonav::dwa
                 add("a3", Kind::NonNegative, &Config::velocity_weight);
                 add("a4", Kind::NonNegative, &Config::angular_change_weight);
                 add("clearance_cap", Kind::NonNegative, &Config::clearance_cap);
+                add("heading_lookahead", Kind::NonNegative, &Config::heading_lookahead);
                 add("r1", Kind::Positive, &Config::r1);
                 add("r2", Kind::NonNegative, &Config::r2);
                 add("reach_radius", Kind::Positive, &Config::reach_radius);
@@ -113,6 +114,9 @@ namespace bgonav::dwa
             c.angular_change_weight = 0.0;
             c.danger_ranges = false;
             c.replan_advance = false;
+            c.turn_speed_cap = false;
+            c.heading_lookahead = 0.0;
+            c.least_bad_fallback = false;
             return c;
         }
         if (name == "apf")
@@ -135,13 +139,15 @@ namespace bgonav::dwa
             return;
         }
         if (name == "danger_ranges" || name == "replan_advance" || name == "goal_approach" || name == "safe_stop" ||
-            name == "evade_closing")
+            name == "evade_closing" || name == "turn_speed_cap" || name == "least_bad_fallback")
         {
             checkValue("", name, Kind::Flag, value);
             bool &flag = name == "danger_ranges"    ? config.danger_ranges
                          : name == "replan_advance" ? config.replan_advance
                          : name == "goal_approach"  ? config.goal_approach
                          : name == "safe_stop"      ? config.safe_stop
+                         : name == "turn_speed_cap" ? config.turn_speed_cap
+                         : name == "least_bad_fallback" ? config.least_bad_fallback
                                                     : config.evade_closing;
             flag = value != 0.0;
             return;
@@ -226,6 +232,7 @@ namespace bgonav::dwa
         {
             if (name != "v_samples" && name != "w_samples" && name != "danger_ranges" && name != "replan_advance" &&
                 name != "goal_approach" && name != "safe_stop" && name != "evade_closing" &&
+                name != "turn_speed_cap" && name != "least_bad_fallback" &&
                 fields().count(name) == 0)
                 throw InputError("", name, "unknown local planner parameter");
             throw InputError("", name, "expected a number, got '" + value + "'");
@@ -237,7 +244,8 @@ namespace bgonav::dwa
     {
         std::vector<std::string> names{"window", "normalization", "angular_change_reference", "method",
                                        "v_samples", "w_samples", "danger_ranges", "replan_advance",
-                                       "goal_approach", "safe_stop", "evade_closing"};
+                                       "goal_approach", "safe_stop", "evade_closing", "turn_speed_cap",
+                                       "least_bad_fallback"};
         for (const auto &[name, field] : fields())
             names.push_back(name);
         return names;

@@ -7,11 +7,33 @@
 
 namespace bgonav::dwa
 {
+    Eigen::Vector2d HeadingCritic::target(const Eigen::Vector2d &p) const
+    {
+        const std::vector<Eigen::Vector2d> &route = context_.route;
+        if (lookahead_ <= 0.0 || route.size() < 2)
+            return context_.subGoal;
+        const Eigen::Vector2d leg = route[1] - route[0];
+        const double legLength = leg.norm();
+        // Arc length of p's projection on the current leg, then walk `lookahead` further along the route.
+        double along = legLength > 1e-9 ? std::clamp((p - route[0]).dot(leg) / legLength, 0.0, legLength) : 0.0;
+        double remaining = lookahead_ + along;
+        for (std::size_t i = 1; i < route.size(); ++i)
+        {
+            const Eigen::Vector2d segment = route[i] - route[i - 1];
+            const double length = segment.norm();
+            if (remaining <= length && length > 1e-9)
+                return route[i - 1] + segment * (remaining / length);
+            remaining -= length;
+        }
+        return route.back();
+    }
+
     double HeadingCritic::scoreTrajectory(const Trajectory &trajectory) const
     {
         const Pose2D &end = trajectory.poses.back();
-        const double dx = context_.subGoal.x() - end.x;
-        const double dy = context_.subGoal.y() - end.y;
+        const Eigen::Vector2d goal = target(Eigen::Vector2d(end.x, end.y));
+        const double dx = goal.x() - end.x;
+        const double dy = goal.y() - end.y;
         if (dx == 0.0 && dy == 0.0)
             return 1.0;  // at the sub-goal every heading is as good
         const double error = std::abs(wrapAngle(std::atan2(dy, dx) - end.heading));

@@ -16,7 +16,7 @@ namespace bgonav::dwa
         if (config_.velocity_weight > 0.0)
             critics_.push_back(std::make_unique<VelocityCritic>(config_.velocity_weight, config_.max_speed));
         if (config_.heading_weight > 0.0)
-            critics_.push_back(std::make_unique<HeadingCritic>(config_.heading_weight));
+            critics_.push_back(std::make_unique<HeadingCritic>(config_.heading_weight, config_.heading_lookahead));
         if (config_.angular_change_weight > 0.0)
             critics_.push_back(std::make_unique<AngularChangeCritic>(config_.angular_change_weight,
                                                                      config_.angular_change_reference));
@@ -40,6 +40,7 @@ namespace bgonav::dwa
         LocalPlanner::reset();
         in_extreme_ = false;
         has_previous_ = false;
+        has_origin_ = false;
     }
 
     std::size_t DwaController::sampleWindow(const UavState &state, const std::vector<PerceivedObstacle> &movers,
@@ -52,7 +53,18 @@ namespace bgonav::dwa
         auto evaluate = [&](double v, double w) {
             ++candidates;
             if (!generator_.generate(state, v, w, movers, scratch_))
+            {
+                // Rank: steps until the first predicted contact; a rollout that only fails the safe-stop
+                // test ranks above every contact within the horizon.
+                const int rank = 2 * static_cast<int>(scratch_.poses.size() - 1) + (scratch_.minClearance > 0.0 ? 1 : 0);
+                if (rank > fallback_rank_ || (rank == fallback_rank_ && v < fallback_v_))
+                {
+                    fallback_rank_ = rank;
+                    fallback_v_ = v;
+                    fallback_w_ = w;
+                }
                 return;
+            }
             sample_v_.push_back(v);
             sample_w_.push_back(w);
             for (std::size_t c = 0; c < critics_.size(); ++c)
@@ -86,6 +98,11 @@ namespace bgonav::dwa
             has_previous_ = false;
             return brakingOutput(state);
         }
+        if (!has_origin_)
+        {
+            origin_ = position;
+            has_origin_ = true;
+        }
         tracker_.update(position);
 
         const DangerAssessment danger = governor_.assess(state, movers);
@@ -116,12 +133,15 @@ namespace bgonav::dwa
         CriticContext context;
         context.state = state;
         context.subGoal = tracker_.current();
-        const Eigen::Vector2d legStart =
-            tracker_.index() > 0 ? tracker_.keyPoints()[tracker_.index() - 1] : tracker_.keyPoints().front();
+        const Eigen::Vector2d legStart = tracker_.index() > 0 ? tracker_.keyPoints()[tracker_.index() - 1] : origin_;
         const Eigen::Vector2d leg = context.subGoal - ((context.subGoal - legStart).norm() > 1e-9 ? legStart : position);
         context.pathHeading = leg.squaredNorm() > 0.0 ? std::atan2(leg.y(), leg.x()) : state.heading;
         const Eigen::Vector2d sight = context.subGoal - position;
         context.lineOfSightHeading = sight.squaredNorm() > 0.0 ? std::atan2(sight.y(), sight.x()) : state.heading;
+        context.route.reserve(tracker_.keyPoints().size() + 1 - tracker_.index());
+        context.route.push_back(legStart);
+        for (std::size_t i = tracker_.index(); i < tracker_.keyPoints().size(); ++i)
+            context.route.push_back(tracker_.keyPoints()[i]);
         for (auto &critic : critics_)
             critic->prepare(context);
 
@@ -137,16 +157,30 @@ namespace bgonav::dwa
             const double stoppable = std::sqrt(2.0 * config_.max_accel * toGoal);
             window.vMax = std::min(window.vMax, std::max(window.vMin, stoppable));
         }
+        if (config_.turn_speed_cap && sight.squaredNorm() > 0.0)
+        {
+            // The tightest arc through the sub-goal tangent to the heading has radius d / (2 sin|bearing|);
+            // flying it needs v <= w_max * radius. Behind the UAV the bound of a half turn (radius d / 2) holds.
+            const double bearing = std::abs(wrapAngle(context.lineOfSightHeading - state.heading));
+            const double sine = bearing < M_PI / 2.0 ? std::sin(bearing) : 1.0;
+            const double distance = std::sqrt(sight.squaredNorm());
+            if (sine > 1e-9)
+            {
+                const double feasible = config_.max_yaw_rate * distance / (2.0 * sine);
+                window.vMax = std::min(window.vMax, std::max(window.vMin, feasible));
+            }
+        }
         for (auto &r : raw_)
             r.clear();
         sample_v_.clear();
         sample_w_.clear();
+        fallback_rank_ = -1;
         std::size_t candidates = sampleWindow(state, movers, window);
         bool evasive = evadeNow;
-        if (sample_v_.empty() && danger.zone != DangerZone::Safe && !evadeNow)
+        if (sample_v_.empty() && !evadeNow && (danger.zone != DangerZone::Safe || config_.least_bad_fallback))
         {
-            // Slowing down or stopping is itself predicted to end in a collision (a mover closing in):
-            // search the whole reachable window instead, i.e. evade.
+            // Slowing down or stopping is itself predicted to end in a collision (a mover closing in), or the
+            // speed caps left nothing admissible: search the whole reachable window instead, i.e. evade.
             window = reachable;
             candidates += sampleWindow(state, movers, window);
             evasive = !sample_v_.empty();
@@ -171,6 +205,16 @@ namespace bgonav::dwa
             out.v = brake.v;
             out.w = brake.w;
             out.noAdmissible = true;
+            if (config_.least_bad_fallback && fallback_rank_ >= 0)
+            {
+                out.targetV = fallback_v_;
+                out.targetW = fallback_w_;
+                generator_.generate(state, out.targetV, out.targetW, movers, out.chosen);
+                out.v = out.targetV < v0 ? std::max(out.targetV, v0 - config_.effectiveBrakeDecel() * config_.dt)
+                                         : approach(v0, out.targetV, config_.max_accel * config_.dt);
+                out.w = approach(w0, out.targetW, config_.max_yaw_accel * config_.dt);
+                out.evasive = true;
+            }
             return out;
         }
 

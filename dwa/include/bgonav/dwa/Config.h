@@ -82,6 +82,20 @@ namespace bgonav::dwa
             (the thesis's safe-velocity set V_s applied to the goal), so the UAV can stop there instead of
             orbiting it at full speed (like base_local_planner's dist_to_goal / sim_time cap). */
         bool goal_approach{true};
+        /** \brief Cap the window's v so that the current sub-goal is still reachable on an arc of at most
+            max_yaw_rate: v <= max_yaw_rate * d / (2 sin|bearing|) (chord of a circle through the UAV, tangent
+            to its heading; bearing clamped to 90 deg). Without it the UAV circles a sub-goal it approaches
+            off-axis at full speed. Not part of classic DWA (off in the `dwa` preset). */
+        bool turn_speed_cap{true};
+        /** \brief m: Heading scores the end pose against a carrot this far along the key-point polyline beyond
+            the end pose's projection on the current leg (Nav2's PathAlign/GoalAlign forward point), clamped at
+            the last key point; 0 scores against the sub-goal itself (classic). A rollout that overshoots a
+            sub-goal is then asked to face the next leg instead of turning back. */
+        double heading_lookahead{2.0};
+        /** \brief When no candidate is admissible, fly the one whose first predicted contact is latest (then
+            the slowest) instead of braking straight ahead: with bounded deceleration a straight stop may
+            not end short of the obstacle, a braking turn may. Off in the `dwa` preset (classic: brake). */
+        bool least_bad_fallback{true};
 
         // Dual danger ranges (thesis 4.3.2)
         bool danger_ranges{true};

@@ -18,6 +18,8 @@ namespace bgonav::dwa
         Eigen::Vector2d subGoal{Eigen::Vector2d::Zero()};
         double pathHeading{0.0};         ///< bearing of the current global-path leg (previous key point -> sub-goal)
         double lineOfSightHeading{0.0};  ///< bearing from the UAV's position to the sub-goal
+        /** \brief The rest of the route: the current leg's start, the sub-goal, then the later key points. */
+        std::vector<Eigen::Vector2d> route;
     };
 
     /** \brief A scoring term in the style of Nav2 DWB: a name, a scale (the thesis weight) and a raw
@@ -49,8 +51,15 @@ namespace bgonav::dwa
     class HeadingCritic : public TrajectoryCritic
     {
     public:
-        explicit HeadingCritic(double scale) : TrajectoryCritic("Heading", scale) {}
+        explicit HeadingCritic(double scale, double lookahead = 0.0)
+          : TrajectoryCritic("Heading", scale), lookahead_(lookahead) {}
         double scoreTrajectory(const Trajectory &trajectory) const override;
+        /** \brief The point the end pose p is scored against: the sub-goal when lookahead is 0, else the point
+            lookahead metres along the route beyond p's projection on the current leg. */
+        Eigen::Vector2d target(const Eigen::Vector2d &p) const;
+
+    private:
+        double lookahead_;
     };
 
     /** \brief Dist = min clearance along the rollout (already capped by the generator) / cap. */

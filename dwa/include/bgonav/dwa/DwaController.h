@@ -42,6 +42,12 @@ namespace bgonav::dwa
         std::vector<std::unique_ptr<TrajectoryCritic>> critics_;
         bool in_extreme_{false};
         bool has_previous_{false};
+        bool has_origin_{false};
+        Eigen::Vector2d origin_{Eigen::Vector2d::Zero()};  ///< where the UAV was when it took its first key point
+        // The least-bad rejected candidate (latest first contact, then slowest), for least_bad_fallback.
+        int fallback_rank_{-1};
+        double fallback_v_{0.0};
+        double fallback_w_{0.0};
         double previous_v_{0.0};
         double previous_w_{0.0};
         // Scratch reused across steps (no allocation in the loop once sized).
