@@ -8,7 +8,7 @@
 // maps the reference is the visibility-graph shortest path (world/VisibilityGraph.h); on the Moving AI map it is
 // the scenario's octile optimum, which is not the any-angle optimum.
 //
-// usage: planner_benchmark [runs=50]          the tables
+// usage: planner_benchmark [runs=50] [filter]  the tables (filter: ';'-separated label parts to keep)
 //        planner_benchmark sweep [runs=50]    tree vertices by attraction_decay / attraction_target, T1 T2 T3 trap
 
 #include <algorithm>
@@ -431,13 +431,30 @@ int main(int argc, char **argv)
         {"BGO-RRT (thesis: no tighten)", "bgo-rrt", with({{"tighten", "false"}}), false},
     };
     const std::string bgo = "BGO-RRT-Connect (mu 2, alpha 2)";
+    // Optional second argument: keep only the configurations whose label contains one of the ';'-separated parts
+    // (e.g. to count instructions of two rows under callgrind, which the machine's load cannot distort).
+    std::vector<Config> selected;
+    if (argc > 2)
+    {
+        const std::string filter = std::string(";") + argv[2] + ";";
+        for (const auto &c : configs)
+        {
+            bool keep = false;
+            for (std::size_t a = 0, b; (b = filter.find(';', a + 1)) != std::string::npos; a = b)
+                keep = keep || (b > a + 1 && c.label.find(filter.substr(a + 1, b - a - 1)) != std::string::npos);
+            if (keep)
+                selected.push_back(c);
+        }
+    }
+    else
+        selected = configs;
 
     try
     {
         const Problem t3 = boxProblem("t3_bidirectional.yaml", "T3", 5.0);
-        const auto rows = run(t3, configs, runs);
-        compare(t3, configs, rows, bgo, "RRTConnect (range 2) + simplifyMax");
-        compare(t3, configs, rows, bgo, "RRTConnect (auto) + simplifyMax");
+        const auto rows = run(t3, selected, runs);
+        compare(t3, selected, rows, bgo, "RRTConnect (range 2) + simplifyMax");
+        compare(t3, selected, rows, bgo, "RRTConnect (auto) + simplifyMax");
     }
     catch (const std::exception &e)
     {
@@ -477,9 +494,9 @@ int main(int argc, char **argv)
                       octile);
         const Problem p{"Moving AI dao/den312d (scen bucket 31, cells 1 m)", worldOf(den), den.planningRadius(),
                         den.start.head<2>(), den.goal.head<2>(), 5.0, text, octile};
-        const auto rows = run(p, configs, runs);
-        compare(p, configs, rows, bgo, "RRTConnect (range 2) + simplifyMax");
-        compare(p, configs, rows, bgo, "RRTConnect (auto) + simplifyMax");
+        const auto rows = run(p, selected, runs);
+        compare(p, selected, rows, bgo, "RRTConnect (range 2) + simplifyMax");
+        compare(p, selected, rows, bgo, "RRTConnect (auto) + simplifyMax");
     }
     catch (const std::exception &e)
     {
@@ -494,6 +511,7 @@ int main(int argc, char **argv)
         {"BGO-RRT-Connect (default decay)", "bgo-rrt-connect", thesis, false},
         {"BGO-RRT-Connect decay 1 (off)", "bgo-rrt-connect", with({{"attraction_decay", "1"}}), false},
     };
-    run(trapProblem(), trapConfigs, std::min(runs, 20));
+    if (argc <= 2)
+        run(trapProblem(), trapConfigs, std::min(runs, 20));
     return 0;
 }
