@@ -190,8 +190,12 @@ ob::PlannerStatus bgonav::BGORRT::solve(const ob::PlannerTerminationCondition &p
     while (!solution && !ptc)
     {
         takeGoalTargets(false);
+        bool goalSample = false;
         if (goalSampleable && !goalTargets_.empty() && rng_.uniform01() < goalBias && goalSampleable->canSample())
+        {
             goalSampleable->sampleGoal(rstate);
+            goalSample = true;
+        }
         else
             sampler_->sampleUniform(rstate);
 
@@ -206,7 +210,13 @@ ob::PlannerStatus bgonav::BGORRT::solve(const ob::PlannerTerminationCondition &p
             dstate = xstate;
         }
         bool ok = true;
-        if (target && weight > 0. && alpha > 0.)
+        // A goal sample within one step: the re-projected attracted step would overshoot it, so step onto it
+        // (plain RRT's goal step), which lets a turn-constrained tree end exactly on the goal. Only for goal
+        // samples, so that nodes near the goal keep exploring toward uniform samples.
+        const bool closingStep = goalSample && d <= mu;
+        if (closingStep)
+            dstate = rstate;
+        else if (target && weight > 0. && alpha > 0.)
         {
             Eigen::Vector3d attracted;
             ok = attractedStep(position_->get(nmotion->state), position_->get(rstate), position_->get(target), mu,
@@ -220,7 +230,7 @@ ob::PlannerStatus bgonav::BGORRT::solve(const ob::PlannerTerminationCondition &p
             }
         }
         ok = ok && !si_->equalStates(nmotion->state, dstate) && si_->satisfiesBounds(dstate) &&
-             edgeAllowed(nmotion, dstate) && si_->checkMotion(nmotion->state, dstate);
+             edgeAllowed(nmotion, dstate, closingStep) && si_->checkMotion(nmotion->state, dstate);
         if (!ok)
         {
             schedule_.onFailure();
