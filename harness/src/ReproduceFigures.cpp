@@ -39,7 +39,7 @@ namespace bgonav::reproduce
             if (!row.drawing.available)
                 return text + ": no run to draw (every run failed before moving)";
             text += ", seed " + std::to_string(row.drawing.seed) + ": ";
-            text += row.drawing.success ? "" : "FAILED run, ";
+            text += row.drawing.success ? "" : "FAILED run (" + row.drawing.outcome + "), ";
             text += "length " + fixed(row.drawing.length, 1) + " m";
             if (!table.simulated)
             {

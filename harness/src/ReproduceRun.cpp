@@ -152,6 +152,7 @@ namespace bgonav::reproduce
             {
                 row.drawing.available = !shown->trajectory.empty();
                 row.drawing.success = shown->success;
+                row.drawing.outcome = shown->outcome;
                 row.drawing.seed = shown->seed;
                 for (const auto &s : shown->trajectory)
                     row.drawing.path.emplace_back(s.x, s.y);

@@ -51,6 +51,7 @@ namespace bgonav::reproduce
     {
         bool available{false};
         bool success{false};
+        std::string outcome;  ///< T4-T6: goal, collision, timeout, no_global_path
         std::uint64_t seed{0};
         std::vector<Eigen::Vector2d> path;        ///< planned path (T1-T3) or flown trajectory (T4-T6)
         std::vector<Eigen::Vector2d> globalPath;  ///< T4-T6: the global plan that was flown
