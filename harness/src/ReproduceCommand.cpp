@@ -11,6 +11,8 @@
 #include <string>
 #include <thread>
 
+#include <sys/resource.h>
+
 #include <CLI/CLI.hpp>
 
 #include "bgonav/harness/Commands.h"
@@ -62,6 +64,14 @@ namespace bgonav::reproduce
             if (out.size() > 8 && out.compare(out.size() - 6, 6, "-dirty") == 0)
                 out += " (the tree had uncommitted changes)";
             return out;
+        }
+
+        double processCpuSeconds()
+        {
+            rusage usage{};
+            ::getrusage(RUSAGE_SELF, &usage);
+            auto seconds = [](const timeval &t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+            return seconds(usage.ru_utime) + seconds(usage.ru_stime);
         }
 
         std::string utcNow()
@@ -140,10 +150,12 @@ namespace bgonav::reproduce
         }
         info.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         info.loadAfter = firstLine("/proc/loadavg");
+        info.cpuSeconds = processCpuSeconds();
         const fs::path out(options.outDir);
         writeText((out / "results.md").string(), resultsMarkdown(tables, options, info));
         writeText((out / "results.json").string(), resultsJson(tables, options, info));
-        progress << "wrote " << (out / "results.md").string() << " in " << info.wallSeconds << " s" << std::endl;
+        progress << "wrote " << (out / "results.md").string() << " in " << info.wallSeconds << " s (CPU "
+                 << info.cpuSeconds << " s)" << std::endl;
     }
 }  // namespace bgonav::reproduce
 

@@ -232,8 +232,9 @@ namespace bgonav::reproduce
            << "- Machine: " << info.machine << "\n";
         if (!info.commit.empty())
             md << "- Source: git " << info.commit << "\n";
-        md << "- Total wall time: " << fixed(info.wallSeconds, 1) << " s (load average before: " << info.loadBefore
-           << "; after: " << info.loadAfter << ")\n\n"
+        md << "- Total wall time: " << fixed(info.wallSeconds, 1) << " s; CPU time of the process: "
+           << fixed(info.cpuSeconds, 1) << " s (single-threaded; the difference is other load on the machine: load "
+           << "average before: " << info.loadBefore << "; after: " << info.loadAfter << ")\n\n"
            << "Every **thesis** column is a citation of the numbers the thesis publishes (sections 3.4, 4.2, 4.5, "
               "4.6), not a result of ours. The scenario files are reconstructions that keep every number the thesis "
               "gives (NOTES 13, maps/README.md), so compare by ranking and by ratio between algorithms. Our planning "
@@ -251,7 +252,7 @@ namespace bgonav::reproduce
         auto number = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
         json doc = {{"command", options.command},   {"date", info.date},
                     {"machine", info.machine},      {"commit", info.commit},
-                    {"wall_seconds", info.wallSeconds}, {"seed", options.seed},
+                    {"wall_seconds", info.wallSeconds}, {"cpu_seconds", info.cpuSeconds}, {"seed", options.seed},
                     {"time_limit_s", options.timeLimit}, {"tables", json::array()}};
         for (const Table &t : tables)
         {

@@ -108,6 +108,7 @@ namespace bgonav::reproduce
         std::string commit;     ///< git describe of the source tree, or empty
         std::string loadBefore, loadAfter;  ///< /proc/loadavg
         double wallSeconds{0.0};
+        double cpuSeconds{0.0};  ///< user + system CPU time of the process (the machine may be shared)
     };
 
     std::string resultsMarkdown(const std::vector<Table> &tables, const Options &options, const RunInfo &info);
