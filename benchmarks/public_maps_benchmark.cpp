@@ -13,7 +13,7 @@
 // lower bound is unchanged, but the obstacles sit differently relative to the path and paths that touch a single
 // blocked corner (allowed by GPPC) are refused here: ratios slightly above 1 are expected even for a perfect planner.
 //
-// Problems: N per map spread evenly over the scenario file in file order (buckets ascending), first and last
+// Problems: N per map spread evenly over the scenario's problems sorted by bucket, smallest and largest bucket
 // included, so the largest bucket is always measured. astar runs on the cell-centre lattice (resolution 1 m) and is
 // deterministic; the sampling planners use OMPL seed (seed + problem index). Time per query: steady_clock around
 // Planner::solve() after setup(). rrt-connect's "+ simplify" row reports the same paths after OMPL's simplifyMax
@@ -98,9 +98,11 @@ namespace
         return problems;
     }
 
-    /** count problems evenly spread over the file, first and last included. */
-    std::vector<Problem> spread(const std::vector<Problem> &all, std::size_t count)
+    /** count problems evenly spread over the problems sorted by bucket (stable; bg512's file is not sorted), the
+        smallest and the largest bucket included. */
+    std::vector<Problem> spread(std::vector<Problem> all, std::size_t count)
     {
+        std::stable_sort(all.begin(), all.end(), [](const Problem &a, const Problem &b) { return a.bucket < b.bucket; });
         if (count >= all.size())
             return all;
         std::vector<Problem> picked;

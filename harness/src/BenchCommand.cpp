@@ -121,6 +121,12 @@ namespace
             }
             if (!tty_)
                 return;
+            // at most 10 redraws a second: fast runs (well under a millisecond) must not wait for the terminal
+            const auto now = Clock::now();
+            const bool last = e.kind == Kind::RunEnd && e.runIndex + 1 == e.runCount;
+            if (!last && now - lastDraw_ < std::chrono::milliseconds(100))
+                return;
+            lastDraw_ = now;
             const std::size_t total = e.plannerCount * e.runCount;
             const std::size_t done = e.plannerIndex * e.runCount + e.runIndex + (e.kind == Kind::RunEnd ? 1 : 0);
             const double fraction = total ? double(done) / double(total) : 1.0;
@@ -141,6 +147,7 @@ namespace
         bool enabled_;
         bool tty_;
         Clock::time_point started_{};
+        Clock::time_point lastDraw_{};
         std::size_t solved_{0};
     };
 
