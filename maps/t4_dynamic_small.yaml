@@ -5,8 +5,9 @@
 # 0.6 m boxes that go back and forth across the straight line start -> goal (y = 0.8 x) at four points
 # along it (x = 2.5, 5, 7, 8.5), alternating vertical and horizontal tracks, at 0.3-0.6 m/s (well below the
 # UAV's 2 m/s, so that braking at 0.2 m/s^2 can still avoid them). Every track keeps clear of the start and
-# goal discs. UAV radius 0.25 m (not given; a small quadrotor), sensor range 6 m (beyond r1 so the
-# controllable zone can be seen coming).
+# goal discs. UAV radius 0.25 m (not given; a small quadrotor), sensor range 10 m: the stopping distance
+# from v_max at 0.2 m/s^2 (v^2 / 2a = 10 m), so nothing the UAV could not stop for stays unseen (it was 6 m;
+# measured on seeds 1-20 the change made no difference to EA-DWA's outcomes, the movers are always close).
 bounds: [0, 0, 10, 10]
 start: [0, 0]
 goal: [10, 8]
@@ -32,7 +33,7 @@ local:
   r1: 3.0
   r2: 2.0
 sensor:
-  range: 6.0
+  range: 10.0
 sim:
   dt: 0.1
   goal_tolerance: 0.3

@@ -52,6 +52,7 @@ namespace bgonav::dwa
                 add("a4", Kind::NonNegative, &Config::angular_change_weight);
                 add("clearance_cap", Kind::NonNegative, &Config::clearance_cap);
                 add("heading_lookahead", Kind::NonNegative, &Config::heading_lookahead);
+                add("mover_uncertainty", Kind::NonNegative, &Config::mover_uncertainty);
                 add("r1", Kind::Positive, &Config::r1);
                 add("r2", Kind::NonNegative, &Config::r2);
                 add("reach_radius", Kind::Positive, &Config::reach_radius);
@@ -117,6 +118,7 @@ namespace bgonav::dwa
             c.turn_speed_cap = false;
             c.heading_lookahead = 0.0;
             c.least_bad_fallback = false;
+            c.mover_uncertainty = 0.0;
             return c;
         }
         if (name == "apf")

@@ -68,10 +68,13 @@ namespace bgonav::dwa
             poses[k] = {x, y, theta};
 
             travelled += std::abs(v) * h;
-            if (lastQuery < 0.0 || lastQuery - kLipschitz * travelled <= cap_)
+            // Poses are one sub-step apart: every point of the chord between two poses lies within half a
+            // step's travel of one of them, so a pose must clear the margin by that much too.
+            const double halfStep = 0.5 * std::abs(v) * h;
+            if (lastQuery < 0.0 || lastQuery - kLipschitz * travelled <= cap_ + halfStep)
             {
                 const double clearance = statics_->distance(Eigen::Vector3d(x, y, 0.0)) - radius;
-                if (clearance <= config_.collision_margin)
+                if (clearance <= config_.collision_margin + halfStep)
                 {
                     trajectory.poses.resize(static_cast<std::size_t>(k) + 1);
                     trajectory.minClearance = 0.0;
@@ -89,7 +92,8 @@ namespace bgonav::dwa
                                                   m.centre.y() + m.velocity.y() * t, m.halfSize.x(),
                                                   m.halfSize.y()) -
                                  radius;
-                if (d <= config_.collision_margin)
+                const double speed = m.velocity.norm();
+                if (d <= config_.collision_margin + speed * config_.mover_uncertainty * t)
                 {
                     trajectory.poses.resize(static_cast<std::size_t>(k) + 1);
                     trajectory.minClearance = 0.0;

@@ -22,6 +22,9 @@ namespace bgonav::harness
                                       ? scenario_.sim.clearanceResolution
                                       : std::max(extent.x(), extent.y()) / 400.0;
         field_ = std::make_unique<DistanceField2D>(*world_, resolution);
+        // The controller sees the statics through the interpolated field, which can overstate the clearance
+        // by up to about one cell: its collision margin must cover that.
+        config_.collision_margin = std::max(config_.collision_margin, resolution);
         if (request_.global != "none")
         {
             planner_ = std::make_unique<PlanRunner>(scenario_.scenario, world_);

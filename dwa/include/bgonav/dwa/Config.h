@@ -96,6 +96,12 @@ namespace bgonav::dwa
             the slowest) instead of braking straight ahead: with bounded deceleration a straight stop may
             not end short of the obstacle, a braking turn may. Off in the `dwa` preset (classic: brake). */
         bool least_bad_fallback{true};
+        /** \brief Growth of a mover's predicted footprint, as a fraction of its distance travelled: at
+            rollout time t the box is inflated by this * |v| * t, since a constant-velocity prediction is
+            wrong as soon as the mover turns or reverses. 0 (default, both presets) trusts the prediction:
+            measured on 20 seeds, 0.6 cut T4 EA-DWA collisions 8 -> 3 but raised T6's 8 -> 10 (large fast
+            movers then block the corridors), so it stays an option. */
+        double mover_uncertainty{0.0};
 
         // Dual danger ranges (thesis 4.3.2)
         bool danger_ranges{true};
