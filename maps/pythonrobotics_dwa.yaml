@@ -9,6 +9,9 @@
 # with the peer's weights (to_goal 0.15, obstacle 1.0, speed 1.0 as a1, a2, a3; the thesis's 0.05/0.05/0.35
 # let the velocity term dominate and the UAV brakes into point (9, 11) after missing the goal), no
 # anti-stuck rule, and the simulator flies exact arcs (the peer: semi-implicit Euler).
+# clearance_cap 1 m (one robot radius): the Dist term saturates beyond it, as the peer's 1/min_r flattens;
+# the default cap r1 = 3 m (a thesis T4 number, not the peer's) made Dist dominate in this cluttered demo and
+# doubled the path (measured: 39.4 m / 649 deg with 3 m, 16.2 m / 163 deg with 1 m; the peer 19.43 m / 253.6 deg).
 # Run it with `--global none` (the peer has no global planner): the goal is the only key point.
 bounds: [-3, -3, 16, 16]
 start: [0, 0, 0.39269908169872414]      # heading pi/8
@@ -43,6 +46,7 @@ local:
   a1: 0.15
   a2: 1.0
   a3: 1.0
+  clearance_cap: 1.0
   horizon: 3.0
   sub_step: 0.1
   v_samples: 20

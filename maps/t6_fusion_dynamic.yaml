@@ -15,6 +15,8 @@
 # The shortest path is about 129 m (the thesis's EA-DWA path: 128.4 m). Accelerations 1 m/s^2 and
 # 5 pi/18 rad/s^2 (T4's yaw acceleration; a multirotor-scale linear acceleration, since 0.2 m/s^2 would
 # need 30 s to reach 6 m/s), UAV radius 0.5 m, sensor range 20 m.
+# (Kept at 1 m/s^2: with the EA-DWA fixes of 2026-12, T6 EA-DWA on seeds 1-20 measured 10/20 successes at
+# 1 m/s^2, 9/20 at 2 m/s^2 and 5/20 at 3 m/s^2.)
 bounds: [0, 0, 100, 100]
 start: [0, 0]
 goal: [50, 90]
