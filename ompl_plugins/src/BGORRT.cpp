@@ -286,12 +286,7 @@ ob::PlannerStatus bgonav::BGORRT::solve(const ob::PlannerTerminationCondition &p
     for (auto it = chain.rbegin(); it != chain.rend(); ++it)
         path->append((*it)->state);
     const KinematicConstraints kc = position_ ? settings_.constraints() : KinematicConstraints{};
-    if (settings_.getPrune())
-        greedyPrune(*path, kc, ptc);
-    if (settings_.getPrune() && settings_.getTighten() && position_ && !ptc)
-        tightenCorners(*path, kc, 4, ptc);
-    if (settings_.getSmooth() && position_ && !ptc)
-        clampedBSplineSmooth(*path, kc, {}, ptc);
+    postProcessPath(*path, {settings_.getPrune(), settings_.getTighten(), settings_.getSmooth()}, kc, ptc);
     pdef_->addSolutionPath(path, approximate, approximate ? approximationDistance : 0., getName());
     OMPL_INFORM("%s: Created %u states", getName().c_str(), nn_->size());
     return {true, approximate};

@@ -330,12 +330,7 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
             path->append(m->state);
 
         const KinematicConstraints kc = position_ ? settings_.constraints() : KinematicConstraints{};
-        if (settings_.getPrune())
-            greedyPrune(*path, kc, ptc);
-        if (settings_.getPrune() && settings_.getTighten() && position_ && !ptc)
-            tightenCorners(*path, kc, 4, ptc);
-        if (settings_.getSmooth() && position_ && !ptc)
-            clampedBSplineSmooth(*path, kc, {}, ptc);
+        postProcessPath(*path, {settings_.getPrune(), settings_.getTighten(), settings_.getSmooth()}, kc, ptc);
         pdef_->addSolutionPath(path, false, 0., getName());
         solved = true;
         break;

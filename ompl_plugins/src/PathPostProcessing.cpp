@@ -172,7 +172,9 @@ bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints 
                     if (i + 2 < s.size() && !constraints.turnAllowed(qq, w, access.get(s[i + 2])))
                         return false;
                 }
-                return si->checkMotion(p, q);
+                // A motion validator may assume its first state valid (OMPL's discrete one does), so P is
+                // checked on its own.
+                return si->isValid(p) && si->checkMotion(p, q);
             };
             // Bisection to an absolute resolution (in distance along the shorter leg) rather than a fixed
             // number of halvings; the smallest useful cut is tried first, so a corner that is already taut
@@ -193,6 +195,10 @@ bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints 
             }
             if ((!pqAtLo && !feasible(lo)) || (v - u).norm() * lo < 1e-6)
                 continue;
+            // U->P and Q->W lie on the old segments, but a sampling validator checks a sub-segment at other
+            // points than the whole one, so they are checked as what they now are.
+            if (!si->checkMotion(s[i - 1], p) || !si->checkMotion(q, s[i + 1]))
+                continue;
             // p and q hold the cut points of lo.
             ob::State *np = si->cloneState(p);
             ob::State *nq = si->cloneState(q);
@@ -209,4 +215,42 @@ bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints 
     si->freeState(p);
     si->freeState(q);
     return completed && !ptc;
+}
+
+bool bgonav::isPathValidInOrder(const og::PathGeometric &path)
+{
+    const ob::SpaceInformationPtr &si = path.getSpaceInformation();
+    const std::size_t n = path.getStateCount();
+    if (n == 0 || !si->isValid(path.getState(0)))
+        return false;
+    for (std::size_t i = 0; i + 1 < n; ++i)
+        if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
+            return false;
+    return true;
+}
+
+void bgonav::postProcessPath(og::PathGeometric &path, const PostProcessingSteps &steps,
+                             const KinematicConstraints &constraints, const ob::PlannerTerminationCondition &ptc)
+{
+    // Each stage is kept only if the whole path is still valid under the problem's own motion validator,
+    // checked in path order; otherwise the path of the stage before is restored. With an exact validator
+    // this never triggers; with a sampling one (OMPL's discrete validator) a moved vertex can land between
+    // two samples of an earlier check, and the promise "the returned path is valid" must still hold.
+    auto stage = [&](const char *name, auto &&apply)
+    {
+        og::PathGeometric before(path);
+        apply();
+        if (!isPathValidInOrder(path))
+        {
+            OMPL_WARN("bgonav::postProcessPath: %s made the path invalid under the motion validator; undone", name);
+            path = before;
+        }
+    };
+    const bool positional = PositionAccess::supports(*path.getSpaceInformation()->getStateSpace());
+    if (steps.prune && !ptc)
+        stage("pruning", [&] { greedyPrune(path, constraints, ptc); });
+    if (steps.prune && steps.tighten && positional && !ptc)
+        stage("corner tightening", [&] { tightenCorners(path, constraints, 4, ptc); });
+    if (steps.smooth && positional && !ptc)
+        stage("B-spline smoothing", [&] { clampedBSplineSmooth(path, constraints, {}, ptc); });
 }

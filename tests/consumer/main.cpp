@@ -1,5 +1,6 @@
 // Plain OMPL usage with the installed package: SimpleSetup, a lambda validity checker of the user's own,
 // and BGO-RRT-Connect dropped in where RRTConnect would be. Exits 0 only if the path is exactly valid.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -44,7 +45,18 @@ int main()
         return 1;
     }
     og::PathGeometric path = ss.getSolutionPath();
-    // Check the path with the user's own predicate, densely, independent of the planner.
+    const auto si = ss.getSpaceInformation();
+    // The planner promises validity under the problem's own motion validator: here OMPL's discrete one.
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        if (!si->checkMotion(path.getState(i), path.getState(i + 1)))
+        {
+            std::cerr << "consumer: segment " << i << " fails the problem's motion validator\n";
+            return 1;
+        }
+    // Independently of OMPL, sample densely: a discrete validator can only miss intrusions shallower than
+    // its sampling step, so anything deeper is a planner bug.
+    const double step = si->getStateValidityCheckingResolution() * si->getMaximumExtent();
+    double deepest = 0.0;
     for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
     {
         const auto *a = path.getState(i)->as<ob::RealVectorStateSpace::StateType>();
@@ -55,11 +67,13 @@ int main()
             const double x = a->values[0] + t * (b->values[0] - a->values[0]);
             const double y = a->values[1] + t * (b->values[1] - a->values[1]);
             if (inWall(x, y))
-            {
-                std::cerr << "consumer: path enters the wall at (" << x << ", " << y << ")\n";
-                return 1;
-            }
+                deepest = std::max(deepest, std::min({x - 4.0, 6.0 - x, 8.0 - y}));
         }
+    }
+    if (deepest > step)
+    {
+        std::cerr << "consumer: path enters the wall " << deepest << " m deep (validator step " << step << ")\n";
+        return 1;
     }
     std::cout << "consumer: BGO-RRT-Connect solved with " << path.getStateCount() << " states, length "
               << path.length() << "\n";

@@ -82,4 +82,24 @@ namespace bgonav
     /** \brief Evaluates the clamped B-spline of the given degree over control points at u in [0, 1]
         (Cox–de Boor). Exposed for tests. */
     Eigen::Vector3d evaluateClampedBSpline(const std::vector<Eigen::Vector3d> &controlPoints, int degree, double u);
+    /** \brief Every motion of the path, in path order, passes si->checkMotion, and its first state is valid. */
+    bool isPathValidInOrder(const ompl::geometric::PathGeometric &path);
+
+    /** \brief Which post-processing stages postProcessPath() runs. */
+    struct PostProcessingSteps
+    {
+        bool prune{true};
+        bool tighten{true};  ///< only after pruning
+        bool smooth{true};
+    };
+
+    /** \brief The BGO planners' pipeline on any path: greedyPrune(), tightenCorners(), clampedBSplineSmooth().
+        A stage whose result fails isPathValidInOrder() is undone (with a warning), so a valid input stays valid
+        under the problem's motion validator whatever kind it is. Tightening and smoothing need a space with a
+        position (PositionAccess::supports). */
+    void postProcessPath(ompl::geometric::PathGeometric &path, const PostProcessingSteps &steps,
+                         const KinematicConstraints &constraints = {},
+                         const ompl::base::PlannerTerminationCondition &ptc =
+                             ompl::base::plannerNonTerminatingCondition());
+
 }  // namespace bgonav
