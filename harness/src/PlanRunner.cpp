@@ -16,6 +16,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <yaml-cpp/yaml.h>
 
+#include "bgonav/harness/BenchSetup.h"
 #include "bgonav/harness/OmplPathAdapter.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -26,108 +27,12 @@ namespace og = ompl::geometric;
 
 namespace
 {
-    bool parsesAsNumber(const std::string &text)
-    {
-        if (text.empty())
-            return false;
-        try
-        {
-            std::size_t used = 0;
-            std::stod(text, &used);
-            return used == text.size();
-        }
-        catch (const std::exception &)
-        {
-            return false;
-        }
-    }
-
     std::string joinNames(const std::vector<std::string> &names)
     {
         std::string out;
         for (const auto &name : names)
             out += (out.empty() ? "" : ", ") + name;
         return out;
-    }
-
-    /** Collects what OMPL logs while it is installed (a refused parameter explains itself through
-        OMPL_ERROR), so that the explanation ends up in the one-line InputError instead of on the console. */
-    class CapturedOmplLog : public ompl::msg::OutputHandler
-    {
-    public:
-        CapturedOmplLog() : previous_(ompl::msg::getOutputHandler())
-        {
-            ompl::msg::useOutputHandler(this);
-        }
-        ~CapturedOmplLog() override
-        {
-            ompl::msg::useOutputHandler(previous_);
-        }
-        CapturedOmplLog(const CapturedOmplLog &) = delete;
-        CapturedOmplLog &operator=(const CapturedOmplLog &) = delete;
-
-        void log(const std::string &text, ompl::msg::LogLevel level, const char * /*filename*/,
-                 int /*line*/) override
-        {
-            if (level >= ompl::msg::LOG_WARN && firstMessage_.empty())
-                firstMessage_ = text;
-        }
-        const std::string &firstMessage() const { return firstMessage_; }
-
-    private:
-        ompl::msg::OutputHandler *previous_;
-        std::string firstMessage_;
-    };
-
-    /** OMPL's own string conversion accepts "3abc" as 3 and "2.5" for an int; a value that does not read as a
-        number where the parameter holds a number is refused here instead. */
-    void applyParam(ob::Planner &planner, const std::string &plannerName, const std::string &key,
-                    const std::string &value, bool mustExist, const std::string &file, const std::string &field)
-    {
-        auto &params = planner.params();
-        if (!params.hasParam(key))
-        {
-            if (!mustExist)
-                return;
-            std::vector<std::string> names;
-            params.getParamNames(names);
-            throw bgonav::InputError(file, field,
-                                     "planner '" + plannerName + "' has no parameter '" + key +
-                                         "'; its parameters are: " + joinNames(names));
-        }
-        const std::string current = params[key].getValue();
-        if (parsesAsNumber(current) && !parsesAsNumber(value))
-            throw bgonav::InputError(file, field, "expected a number, got '" + value + "'");
-        bool accepted = false;
-        std::string why;
-        {
-            CapturedOmplLog log;
-            try
-            {
-                accepted = params.setParam(key, value);
-            }
-            catch (const std::exception &e)
-            {
-                why = e.what();
-            }
-            if (why.empty())
-                why = log.firstMessage();
-        }
-        if (!accepted)
-            throw bgonav::InputError(file, field,
-                                     "planner '" + plannerName + "' refused the value '" + value + "'" +
-                                         (why.empty() ? std::string() : ": " + why));
-    }
-
-    /** OMPL seeds every RNG from one process-wide seed generator. Reseeding it (which OMPL allows but reports
-        as an error once RNGs exist) and then creating every RNG-owning object afresh makes a run depend only on
-        its seed. */
-    void seedOmpl(std::uint32_t seed)
-    {
-        const auto level = ompl::msg::getLogLevel();
-        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-        ompl::RNG::setSeed(seed);
-        ompl::msg::setLogLevel(level);
     }
 
     double median(std::vector<double> values)
@@ -201,7 +106,7 @@ bgonav::PlanResult bgonav::PlanRunner::run(const PlanRequest &request, std::uint
     if (!(request.timeLimit > 0.0) || !std::isfinite(request.timeLimit))
         throw InputError("", "time limit", "must be a positive number of seconds");
 
-    seedOmpl(seed);
+    reseedOmpl(seed);
 
     const int dimension = scenario_.dimension;
     auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
@@ -232,9 +137,9 @@ bgonav::PlanResult bgonav::PlanRunner::run(const PlanRequest &request, std::uint
         throw InputError("", "planner",
                          "unknown planner '" + request.planner + "'; known planners: " + joinNames(plannerNames()));
     for (const auto &[key, value] : request.defaults)
-        applyParam(*planner, request.planner, key, value, false, request.defaultsSource, "planner." + key);
+        applyPlannerParam(*planner, request.planner, key, value, false, request.defaultsSource, "planner." + key);
     for (const auto &[key, value] : request.params)
-        applyParam(*planner, request.planner, key, value, true, "", "--param " + key);
+        applyPlannerParam(*planner, request.planner, key, value, true, "", "--param " + key);
     setup.setPlanner(planner);
     setup.setup();
 
