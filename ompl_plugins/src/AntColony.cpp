@@ -2,21 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include "bgonav/ompl_plugins/GridSearch.h"
+#include "bgonav/ompl_plugins/LatticePlanning.h"
 
 namespace
 {
-    const ompl::base::RealVectorBounds &boundsOf(const ompl::base::SpaceInformationPtr &si)
-    {
-        return si->getStateSpace()->as<ompl::base::RealVectorStateSpace>()->getBounds();
-    }
-
     bool refuse(const std::string &planner, const char *param, double value, bool ok)
     {
         if (!ok)
@@ -109,24 +104,19 @@ void bgonav::AntColony::setMaxSteps(int steps)
 void bgonav::AntColony::setup()
 {
     Planner::setup();
-    if (!Lattice::supports(*si_->getStateSpace()))
-    {
-        OMPL_ERROR("%s: needs a RealVectorStateSpace of dimension 2 or 3", getName().c_str());
-        return;
-    }
-    if (resolution_ <= 0.0)
-        resolution_ = Lattice::autoResolution(boundsOf(si_));
-    if (!stateA_)
-    {
-        stateA_ = si_->allocState();
-        stateB_ = si_->allocState();
-    }
+    setupLatticePlanner(*this, resolution_, {&stateA_, &stateB_});
 }
 
 void bgonav::AntColony::clear()
 {
     Planner::clear();
     prepared_ = false;
+    resetColony();
+    freeDataStates();
+}
+
+void bgonav::AntColony::resetColony()
+{
     trails_.clear();
     nodeValidity_.clear();
     moveValidity_.clear();
@@ -136,44 +126,15 @@ void bgonav::AntColony::clear()
     deadEnds_ = 0;
     bestLength_ = std::numeric_limits<double>::infinity();
     best_ = Walk{};
-    freeDataStates();
 }
 
 ompl::base::PlannerStatus bgonav::AntColony::prepare(const ompl::base::PlannerTerminationCondition &ptc)
 {
-    pis_.restart();
-    const ompl::base::State *start = pis_.nextStart();
-    if (!start)
-    {
-        OMPL_ERROR("%s: there is no valid start state", getName().c_str());
-        return ompl::base::PlannerStatus::INVALID_START;
-    }
-    const unsigned int dim = si_->getStateDimension();
-    const auto *values = start->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-    const double resolution = resolution_ > 0.0 ? resolution_ : Lattice::autoResolution(boundsOf(si_));
-    try
-    {
-        lattice_ = Lattice(boundsOf(si_), std::vector<double>(values, values + dim), resolution);
-    }
-    catch (const std::invalid_argument &e)
-    {
-        OMPL_ERROR("%s: %s", getName().c_str(), e.what());
-        return ompl::base::PlannerStatus::ABORT;
-    }
-    if (!goal_.collect(pis_, pdef_, dim, ptc))
-    {
-        OMPL_ERROR("%s: the goal yields no valid goal state", getName().c_str());
-        return ompl::base::PlannerStatus::INVALID_GOAL;
-    }
-    trails_.clear();
-    nodeValidity_.clear();
-    moveValidity_.clear();
-    goalValidity_.clear();
-    iteration_ = 0;
-    successfulAnts_ = 0;
-    deadEnds_ = 0;
-    bestLength_ = std::numeric_limits<double>::infinity();
-    best_ = Walk{};
+    const ompl::base::State *start = nullptr;
+    const ompl::base::PlannerStatus status = anchorLattice(*this, pis_, resolution_, ptc, lattice_, goal_, start);
+    if (status != ompl::base::PlannerStatus::UNKNOWN)
+        return status;
+    resetColony();
     startNode_ = lattice_.index(lattice_.anchorCoord());
     nodeValidity_[startNode_] = 1;
     const bool dense = lattice_.nodeCount() <= GridSearch::denseNodeLimit;
@@ -184,6 +145,7 @@ ompl::base::PlannerStatus bgonav::AntColony::prepare(const ompl::base::PlannerTe
         stepLimit_ = static_cast<unsigned int>(maxSteps_);
     else
     {
+        const auto *values = start->as<ompl::base::RealVectorStateSpace::StateType>()->values;
         const double straight = goal_.lowerBound(values, start) / lattice_.resolution();
         const double limit = std::max(1000.0, 20.0 * (std::ceil(straight) + 1.0));
         stepLimit_ = static_cast<unsigned int>(std::min<double>(limit, double(lattice_.nodeCount())));
@@ -347,11 +309,8 @@ bool bgonav::AntColony::walk(Walk &w, const ompl::base::PlannerTerminationCondit
 ompl::base::PlannerStatus bgonav::AntColony::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
     checkValidity();
-    if (!Lattice::supports(*si_->getStateSpace()) || !stateA_)
-    {
-        OMPL_ERROR("%s: needs a RealVectorStateSpace of dimension 2 or 3", getName().c_str());
+    if (!latticePlannerReady(*this, stateA_))
         return ompl::base::PlannerStatus::ABORT;
-    }
     if (!prepared_)
     {
         const ompl::base::PlannerStatus status = prepare(ptc);

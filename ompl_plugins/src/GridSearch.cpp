@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -10,13 +9,10 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Exception.h>
 
+#include "bgonav/ompl_plugins/LatticePlanning.h"
+
 namespace
 {
-    const ompl::base::RealVectorBounds &boundsOf(const ompl::base::SpaceInformationPtr &si)
-    {
-        return si->getStateSpace()->as<ompl::base::RealVectorStateSpace>()->getBounds();
-    }
-
     ompl::base::PlannerStatus noPathStatus()
     {
 #if OMPL_MAJOR_VERSION > 1 || (OMPL_MAJOR_VERSION == 1 && OMPL_MINOR_VERSION >= 6)
@@ -61,39 +57,32 @@ void bgonav::GridSearch::setResolution(double resolution)
 void bgonav::GridSearch::setup()
 {
     Planner::setup();
-    if (!Lattice::supports(*si_->getStateSpace()))
-    {
-        OMPL_ERROR("%s: needs a RealVectorStateSpace of dimension 2 or 3", getName().c_str());
-        return;
-    }
-    if (resolution_ <= 0.0)
-        resolution_ = Lattice::autoResolution(boundsOf(si_));
-    if (!stateU_)
-    {
-        stateU_ = si_->allocState();
-        stateV_ = si_->allocState();
-        stateW_ = si_->allocState();
-    }
+    setupLatticePlanner(*this, resolution_, {&stateU_, &stateV_, &stateW_});
 }
 
 void bgonav::GridSearch::clear()
 {
     Planner::clear();
     searching_ = false;
-    open_.clear();
     if (!dense_)
     {
         records_.clear();
         slotNodes_.clear();
         slotIndex_.clear();
     }
+    resetSearch();
+    freeDataStates();
+}
+
+void bgonav::GridSearch::resetSearch()
+{
+    open_.clear();
     bestGoalCost_ = std::numeric_limits<double>::infinity();
     bestGoalSlot_ = none;
     bestGoalState_ = -1;
     expanded_ = 0;
     motionChecks_ = 0;
     exhausted_ = false;
-    freeDataStates();
 }
 
 std::uint32_t bgonav::GridSearch::slotOf(std::uint64_t node)
@@ -143,30 +132,10 @@ void bgonav::GridSearch::pushOpen(double f, double g, std::uint32_t slot)
 
 ompl::base::PlannerStatus bgonav::GridSearch::startSearch(const ompl::base::PlannerTerminationCondition &ptc)
 {
-    pis_.restart();
-    const ompl::base::State *start = pis_.nextStart();
-    if (!start)
-    {
-        OMPL_ERROR("%s: there is no valid start state", getName().c_str());
-        return ompl::base::PlannerStatus::INVALID_START;
-    }
-    const unsigned int dim = si_->getStateDimension();
-    const auto *values = start->as<ompl::base::RealVectorStateSpace::StateType>()->values;
-    const double resolution = resolution_ > 0.0 ? resolution_ : Lattice::autoResolution(boundsOf(si_));
-    try
-    {
-        lattice_ = Lattice(boundsOf(si_), std::vector<double>(values, values + dim), resolution);
-    }
-    catch (const std::invalid_argument &e)
-    {
-        OMPL_ERROR("%s: %s", getName().c_str(), e.what());
-        return ompl::base::PlannerStatus::ABORT;
-    }
-    if (!goal_.collect(pis_, pdef_, dim, ptc))
-    {
-        OMPL_ERROR("%s: the goal yields no valid goal state", getName().c_str());
-        return ompl::base::PlannerStatus::INVALID_GOAL;
-    }
+    const ompl::base::State *start = nullptr;
+    const ompl::base::PlannerStatus status = anchorLattice(*this, pis_, resolution_, ptc, lattice_, goal_, start);
+    if (status != ompl::base::PlannerStatus::UNKNOWN)
+        return status;
 
     const bool wasDense = dense_ && !records_.empty();
     dense_ = lattice_.nodeCount() <= denseNodeLimit;
@@ -190,17 +159,12 @@ ompl::base::PlannerStatus bgonav::GridSearch::startSearch(const ompl::base::Plan
         slotNodes_.clear();
         slotIndex_.clear();
     }
-    open_.clear();
-    bestGoalCost_ = std::numeric_limits<double>::infinity();
-    bestGoalSlot_ = none;
-    bestGoalState_ = -1;
-    expanded_ = 0;
-    motionChecks_ = 0;
-    exhausted_ = false;
+    resetSearch();
 
     const std::uint32_t s = slotOf(lattice_.index(lattice_.anchorCoord()));
     records_[s].g = 0.0;
     records_[s].flags = KNOWN | VALID;
+    const auto *values = start->as<ompl::base::RealVectorStateSpace::StateType>()->values;
     pushOpen(useHeuristic_ ? goal_.lowerBound(values, start) : 0.0, 0.0, s);
     searching_ = true;
     return ompl::base::PlannerStatus::UNKNOWN;
@@ -209,11 +173,8 @@ ompl::base::PlannerStatus bgonav::GridSearch::startSearch(const ompl::base::Plan
 ompl::base::PlannerStatus bgonav::GridSearch::solve(const ompl::base::PlannerTerminationCondition &ptc)
 {
     checkValidity();
-    if (!Lattice::supports(*si_->getStateSpace()) || !stateU_)
-    {
-        OMPL_ERROR("%s: needs a RealVectorStateSpace of dimension 2 or 3", getName().c_str());
+    if (!latticePlannerReady(*this, stateU_))
         return ompl::base::PlannerStatus::ABORT;
-    }
     if (!searching_)
     {
         const ompl::base::PlannerStatus status = startSearch(ptc);

@@ -138,6 +138,8 @@ namespace bgonav
 
         /** \brief Builds the lattice and goal; returns a failure status or UNKNOWN. */
         ompl::base::PlannerStatus prepare(const ompl::base::PlannerTerminationCondition &ptc);
+        /** \brief Forgets pheromone, validity caches, counters and the best walk. */
+        void resetColony();
         bool nodeValid(std::uint64_t node);
         bool moveValid(std::uint64_t node, const Lattice::Coord &from, int move);
         bool goalMotionValid(std::uint64_t node, std::size_t goalIndex);

@@ -108,6 +108,8 @@ namespace bgonav
 
         /** \brief Starts a new search from the first valid start; returns a failure status or UNKNOWN. */
         ompl::base::PlannerStatus startSearch(const ompl::base::PlannerTerminationCondition &ptc);
+        /** \brief Empties the open set and forgets the best goal and the counters (not the node records). */
+        void resetSearch();
         /** \brief Slot of a lattice node's record, creating a fresh one if the node is new to this search. */
         std::uint32_t slotOf(std::uint64_t node);
         std::uint64_t nodeOf(std::uint32_t slot) const
