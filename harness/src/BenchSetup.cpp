@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include <ompl/base/ScopedState.h>
+#include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -59,9 +60,9 @@ namespace
     };
 }  // namespace
 
-std::shared_ptr<og::SimpleSetup> bgonav::makeScenarioSetup(const Scenario &scenario, std::shared_ptr<const World> world,
-                                                          double radius, const Eigen::Vector3d &start,
-                                                          const Eigen::Vector3d &goal)
+std::shared_ptr<og::SimpleSetup> bgonav::buildScenarioSetup(const Scenario &scenario,
+                                                           std::shared_ptr<const World> world, double radius,
+                                                           const Eigen::Vector3d &start, const Eigen::Vector3d &goal)
 {
     const int dimension = scenario.dimension;
     auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
@@ -74,8 +75,7 @@ std::shared_ptr<og::SimpleSetup> bgonav::makeScenarioSetup(const Scenario &scena
     space->setBounds(bounds);
 
     auto setup = std::make_shared<og::SimpleSetup>(space);
-    const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
-    useWorld(si, std::move(world), radius);
+    useWorld(setup->getSpaceInformation(), std::move(world), radius);
 
     ob::ScopedState<> startState(space), goalState(space);
     for (int i = 0; i < dimension; ++i)
@@ -83,11 +83,22 @@ std::shared_ptr<og::SimpleSetup> bgonav::makeScenarioSetup(const Scenario &scena
         startState[i] = start[i];
         goalState[i] = goal[i];
     }
-    if (!si->isValid(startState.get()))
-        throw InputError(scenario.file, "start", "not valid (out of bounds or within the planning radius of an obstacle)");
-    if (!si->isValid(goalState.get()))
-        throw InputError(scenario.file, "goal", "not valid (out of bounds or within the planning radius of an obstacle)");
     setup->setStartAndGoalStates(startState, goalState);
+    return setup;
+}
+
+std::shared_ptr<og::SimpleSetup> bgonav::makeScenarioSetup(const Scenario &scenario, std::shared_ptr<const World> world,
+                                                          double radius, const Eigen::Vector3d &start,
+                                                          const Eigen::Vector3d &goal)
+{
+    auto setup = buildScenarioSetup(scenario, std::move(world), radius, start, goal);
+    const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+    const ob::ProblemDefinitionPtr &problem = setup->getProblemDefinition();
+    const char *why = "not valid (out of bounds or within the planning radius of an obstacle)";
+    if (!si->isValid(problem->getStartState(0)))
+        throw InputError(scenario.file, "start", why);
+    if (!si->isValid(problem->getGoal()->as<ob::GoalState>()->getState()))
+        throw InputError(scenario.file, "goal", why);
     return setup;
 }
 

@@ -9,11 +9,7 @@
 #include <Eigen/Geometry>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
-#include <ompl/base/ScopedState.h>
-#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 #include <yaml-cpp/yaml.h>
 
 #include "bgonav/harness/BenchSetup.h"
@@ -108,29 +104,10 @@ bgonav::PlanResult bgonav::PlanRunner::run(const PlanRequest &request, std::uint
 
     reseedOmpl(seed);
 
-    const int dimension = scenario_.dimension;
-    auto space = std::make_shared<ob::RealVectorStateSpace>(dimension);
-    ob::RealVectorBounds bounds(dimension);
-    for (int i = 0; i < dimension; ++i)
-    {
-        bounds.setLow(i, scenario_.bounds.min[i]);
-        bounds.setHigh(i, scenario_.bounds.max[i]);
-    }
-    space->setBounds(bounds);
-
-    og::SimpleSetup setup(space);
-    const ob::SpaceInformationPtr &si = setup.getSpaceInformation();
-    useWorld(si, world_, scenario_.planningRadius());
-
     const Eigen::Vector3d start = request.start.value_or(scenario_.start);
     const Eigen::Vector3d goal = request.goal.value_or(scenario_.goal);
-    ob::ScopedState<> startState(space), goalState(space);
-    for (int i = 0; i < dimension; ++i)
-    {
-        startState[i] = start[i];
-        goalState[i] = goal[i];
-    }
-    setup.setStartAndGoalStates(startState, goalState);
+    const auto setup = buildScenarioSetup(scenario_, world_, scenario_.planningRadius(), start, goal);
+    const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
 
     ob::PlannerPtr planner = allocatePlanner(request.planner, si);
     if (!planner)
@@ -140,21 +117,21 @@ bgonav::PlanResult bgonav::PlanRunner::run(const PlanRequest &request, std::uint
         applyPlannerParam(*planner, request.planner, key, value, false, request.defaultsSource, "planner." + key);
     for (const auto &[key, value] : request.params)
         applyPlannerParam(*planner, request.planner, key, value, true, "", "--param " + key);
-    setup.setPlanner(planner);
-    setup.setup();
+    setup->setPlanner(planner);
+    setup->setup();
 
     PlanResult result;
     result.seed = seed;
     planner->params().getParams(result.params);
 
-    const ob::PlannerStatus status = setup.solve(ob::timedPlannerTerminationCondition(request.timeLimit));
+    const ob::PlannerStatus status = setup->solve(ob::timedPlannerTerminationCondition(request.timeLimit));
     result.status = ob::PlannerStatus::StatusType(status);
     result.statusText = status.asString();
-    result.solveTime = setup.getLastPlanComputationTime();
-    result.solved = result.status == ob::PlannerStatus::EXACT_SOLUTION && setup.haveExactSolutionPath();
+    result.solveTime = setup->getLastPlanComputationTime();
+    result.solved = result.status == ob::PlannerStatus::EXACT_SOLUTION && setup->haveExactSolutionPath();
     if (result.solved)
     {
-        result.path = pathPoints3(setup.getSolutionPath());
+        result.path = pathPoints3(setup->getSolutionPath());
         result.length = polylineLength(result.path);
         result.turnDegrees = polylineTurnDegrees(result.path);
         result.pathValid = !result.path.empty();
@@ -163,12 +140,13 @@ bgonav::PlanResult bgonav::PlanRunner::run(const PlanRequest &request, std::uint
     }
 
     ob::PlannerData data(si);
-    setup.getPlannerData(data);
+    setup->getPlannerData(data);
     result.vertices = data.numVertices();
     result.edges = data.numEdges();
     if (request.keepTree)
     {
         result.tree.reserve(result.edges);
+        const ob::StateSpace &space = *si->getStateSpace();
         std::vector<unsigned int> targets;
         for (unsigned int i = 0; i < data.numVertices(); ++i)
         {
@@ -176,8 +154,8 @@ bgonav::PlanResult bgonav::PlanRunner::run(const PlanRequest &request, std::uint
             targets.clear();
             data.getEdges(i, targets);
             for (unsigned int j : targets)
-                result.tree.push_back({statePosition(*space, from.getState()),
-                                       statePosition(*space, data.getVertex(j).getState()), from.getTag()});
+                result.tree.push_back({statePosition(space, from.getState()),
+                                       statePosition(space, data.getVertex(j).getState()), from.getTag()});
         }
     }
     return result;

@@ -94,6 +94,27 @@ TEST(PlanRunner, StartAndGoalOverridesAndRefusedRequests)
     EXPECT_THROW(runner.run(request, 1), bgonav::InputError);
 }
 
+TEST(PlanRunner, InvalidOverridesAreReportedByThePlannerNotThrown)
+{
+    const bgonav::PlanRunner runner(wallScenario());
+    bgonav::PlanRequest request;
+    request.planner = "rrt-connect";
+    request.timeLimit = 0.5;
+    request.start = Eigen::Vector3d(11, 5, 0);  // inside the wall
+    bgonav::PlanResult result;
+    ASSERT_NO_THROW(result = runner.run(request, 3));
+    EXPECT_FALSE(result.solved);
+    EXPECT_EQ(result.status, ompl::base::PlannerStatus::INVALID_START);
+
+    // RRTConnect keeps trying to sample the goal until the time limit (TIMEOUT): a failed run all the same.
+    request.start.reset();
+    request.goal = Eigen::Vector3d(11, 5, 0);
+    request.timeLimit = 0.1;
+    ASSERT_NO_THROW(result = runner.run(request, 3));
+    EXPECT_FALSE(result.solved);
+    EXPECT_TRUE(result.path.empty());
+}
+
 TEST(PlanRunner, SameSeedSamePathInOneProcess)
 {
     const bgonav::PlanRunner runner(wallScenario());

@@ -15,9 +15,18 @@ namespace bgonav
 {
     /** \brief The planning problem of a scenario as OMPL sees it: a RealVectorStateSpace of the scenario's dimension
         and bounds, the world's exact validity checker and motion validator at `radius` (useWorld), and start and
-        goal as GoalState with OMPL's default threshold, built the same way PlanRunner builds it (so seeds mean
-        the same in `bgonav plan` and `bgonav bench`). Throws InputError when start or goal is not valid at that
-        radius (field "start" / "goal"). */
+        goal as GoalState with OMPL's default threshold. PlanRunner and `bgonav bench` both build their problem
+        here, so seeds mean the same in `bgonav plan` and `bgonav bench`. An invalid start or goal is left to the
+        planner, whose run then fails (INVALID_START, or e.g. TIMEOUT while it samples for a valid goal): PlanRunner's
+        callers may replan from wherever the UAV is, and a scenario file's own start and goal are already checked by
+        loadScenario. */
+    std::shared_ptr<ompl::geometric::SimpleSetup> buildScenarioSetup(const Scenario &scenario,
+                                                                    std::shared_ptr<const World> world, double radius,
+                                                                    const Eigen::Vector3d &start,
+                                                                    const Eigen::Vector3d &goal);
+
+    /** \brief buildScenarioSetup, and throws InputError up front when start or goal is not valid at that radius
+        (field "start" / "goal"): a benchmark should refuse such a problem instead of timing failures. */
     std::shared_ptr<ompl::geometric::SimpleSetup> makeScenarioSetup(const Scenario &scenario,
                                                                    std::shared_ptr<const World> world, double radius,
                                                                    const Eigen::Vector3d &start,

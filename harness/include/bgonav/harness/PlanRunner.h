@@ -95,7 +95,10 @@ namespace bgonav
         const std::shared_ptr<const World> &world() const { return world_; }
 
         /** \brief One planning run. seed must be at least 1 (OMPL rejects 0). Throws InputError for an unknown
-            planner, an unknown parameter or a refused value (naming it), a time limit that is not positive. */
+            planner, an unknown parameter or a refused value (naming it), a time limit that is not positive. An
+            invalid start or goal override is no error: the run fails as the planner reports it (INVALID_START;
+            RRTConnect keeps sampling for a valid goal until TIMEOUT), as a caller replanning from wherever the UAV
+            is expects. */
         PlanResult run(const PlanRequest &request, std::uint32_t seed) const;
 
     private:
