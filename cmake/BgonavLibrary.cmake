@@ -49,6 +49,8 @@ function(bgonav_add_test_suite folder)
   endforeach()
   add_executable(${target} ${sources})
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  # Helpers shared by several suites are included as "support/<file>.h" from tests/support/.
+  target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${target} PRIVATE
     BGONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     BGONAV_SHARED_DATA_DIR="${BGONAV_SHARED_DATA_DIR}"

@@ -1,85 +1,26 @@
 #pragma once
 
 // Helpers of the bench test suite: run the built `bgonav` tool and OMPL's ompl_benchmark_statistics in a scratch
-// folder, and read the resulting SQLite database through Debian's python3 (its sqlite3 module), so the checks go
-// through exactly the files a user gets.
+// folder (support/ToolProcess.h), and read the resulting SQLite database through Debian's python3 (its sqlite3
+// module), so the checks go through exactly the files a user gets.
 
-#include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
+
+#include "support/ToolProcess.h"
 
 namespace bench_test
 {
-    struct ToolRun
-    {
-        int exitCode{-1};
-        std::string out;
-        std::string err;
-    };
-
-    inline std::string readText(const std::filesystem::path &file)
-    {
-        std::ifstream in(file);
-        std::stringstream buffer;
-        buffer << in.rdbuf();
-        return buffer.str();
-    }
-
-    class ScratchDir
-    {
-    public:
-        ScratchDir()
-        {
-            const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-            path_ = std::filesystem::temp_directory_path() /
-                    ("bgonav_bench_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
-            std::filesystem::remove_all(path_);
-            std::filesystem::create_directories(path_);
-        }
-        ~ScratchDir()
-        {
-            std::error_code ignored;
-            std::filesystem::remove_all(path_, ignored);
-        }
-        const std::filesystem::path &path() const { return path_; }
-        std::string file(const std::string &name) const { return (path_ / name).string(); }
-
-    private:
-        std::filesystem::path path_;
-    };
-
-    /** Runs a shell command in dir with a 120 s guard, capturing stdout and stderr. */
-    inline ToolRun runShell(const ScratchDir &dir, const std::string &command)
-    {
-        const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-        const std::string line = "cd '" + dir.path().string() + "' && timeout 120 " + command + " >'" + out +
-                                 "' 2>'" + err + "' </dev/null";
-        const int status = std::system(line.c_str());
-        ToolRun run;
-        run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        run.out = readText(out);
-        run.err = readText(err);
-        return run;
-    }
-
-    /** `bgonav ARGS` (stderr is a file, so the tool prints no progress bar). */
-    inline ToolRun runTool(const ScratchDir &dir, const std::string &args)
-    {
-        return runShell(dir, "'" + std::string(BGONAV_CLI) + "' " + args);
-    }
-
-    inline std::string sourceFile(const std::string &relative)
-    {
-        return std::string(BGONAV_SOURCE_DIR) + "/" + relative;
-    }
+    using tool_test::readText;
+    using tool_test::runShell;
+    using tool_test::runTool;
+    using tool_test::ScratchDir;
+    using tool_test::sourceFile;
+    using tool_test::ToolRun;
 
     constexpr const char *kStatistics = "/usr/bin/ompl_benchmark_statistics";
 

@@ -1,86 +1,21 @@
 #pragma once
 
-// Helpers of the cli test suite: run the built `bgonav` tool in a scratch folder, and check a path against
-// boxes with an analytic segment-box distance that shares no code with the tool.
+// Helpers of the cli test suite: run the built `bgonav` tool in a scratch folder (support/ToolProcess.h), and check
+// a path against boxes with an analytic segment-box distance that shares no code with the tool.
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <string>
-#include <vector>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <gtest/gtest.h>
+#include "support/ToolProcess.h"
 
 namespace cli_test
 {
-    struct ToolRun
-    {
-        int exitCode{-1};
-        std::string out;
-        std::string err;
-    };
-
-    inline std::string readText(const std::filesystem::path &file)
-    {
-        std::ifstream in(file);
-        std::stringstream buffer;
-        buffer << in.rdbuf();
-        return buffer.str();
-    }
-
-    inline void writeText(const std::filesystem::path &file, const std::string &text)
-    {
-        std::ofstream(file) << text;
-    }
-
-    /** A fresh folder per test, removed at the end. */
-    class ScratchDir
-    {
-    public:
-        ScratchDir()
-        {
-            const auto *info = ::testing::UnitTest::GetInstance()->current_test_info();
-            path_ = std::filesystem::temp_directory_path() /
-                    ("bgonav_cli_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
-            std::filesystem::remove_all(path_);
-            std::filesystem::create_directories(path_);
-        }
-        ~ScratchDir()
-        {
-            std::error_code ignored;
-            std::filesystem::remove_all(path_, ignored);
-        }
-        const std::filesystem::path &path() const { return path_; }
-        std::string file(const std::string &name) const { return (path_ / name).string(); }
-
-    private:
-        std::filesystem::path path_;
-    };
-
-    /** Runs `bgonav ARGS` with a 120 s guard (so a hanging tool fails the test instead of blocking it). */
-    inline ToolRun runTool(const ScratchDir &dir, const std::string &args)
-    {
-        const std::string out = dir.file("stdout.txt"), err = dir.file("stderr.txt");
-        const std::string command = "cd '" + dir.path().string() + "' && timeout 120 '" + std::string(BGONAV_CLI) +
-                                    "' " + args + " >'" + out + "' 2>'" + err + "'";
-        const int status = std::system(command.c_str());
-        ToolRun run;
-        run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        run.out = readText(out);
-        run.err = readText(err);
-        return run;
-    }
-
-    inline std::string sourceFile(const std::string &relative)
-    {
-        return std::string(BGONAV_SOURCE_DIR) + "/" + relative;
-    }
+    using tool_test::readText;
+    using tool_test::runTool;
+    using tool_test::ScratchDir;
+    using tool_test::sourceFile;
+    using tool_test::ToolRun;
+    using tool_test::writeText;
 
     struct Rect
     {
