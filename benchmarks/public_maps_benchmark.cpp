@@ -14,13 +14,16 @@
 // blocked corner (allowed by GPPC) are refused here: ratios slightly above 1 are expected even for a perfect planner.
 //
 // Problems: N per map spread evenly over the scenario's problems sorted by bucket, smallest and largest bucket
-// included, so the largest bucket is always measured. astar runs on the cell-centre lattice (resolution 1 m) and is
-// deterministic; the sampling planners use OMPL seed (seed + problem index). Time per query: steady_clock around
-// Planner::solve() after setup(). rrt-connect's "+ simplify" row reports the same paths after OMPL's simplifyMax
-// loop (PathSimplifier::simplify, stopped after the time limit; untimed in the table).
+// included, so the largest bucket is always measured; the MAPF files' lines are single-agent queries too. astar
+// runs on the cell-centre lattice (resolution 1 m) and is deterministic; it gets its own time limit (default 10 s)
+// so that it finishes every problem and checks the problem model against the octile optima (ratio 1). The sampling
+// planners use OMPL seed (seed + problem index) and the common time limit, at which the "success within" column
+// compares every planner. Time per query: steady_clock around Planner::solve() after setup(). rrt-connect's
+// "+ simplify" row is the same paths after OMPL's simplifyMax loop (PathSimplifier::simplify, stopped after the
+// time limit), timed as solve + simplify. The fragment (--out) starts with the command line and the commit.
 //
-// usage: public_maps_benchmark [--quick] [--problems N] [--time-limit S] [--maps a,b] [--planners a,b]
-//                              [--seed S] [--out FILE.md]
+// usage: public_maps_benchmark [--quick] [--problems N] [--time-limit S] [--astar-time-limit S] [--maps a,b]
+//                              [--planners a,b] [--seed S] [--out FILE.md] [--csv FILE.csv]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -38,6 +41,8 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
+#include "BenchmarkProvenance.h"
+#include "GridPathAudit.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -55,6 +60,9 @@ namespace
         int sx{0}, sy{0}, gx{0}, gy{0};
         double optimum{0.0};
     };
+
+    /** Paths shorter than the octile optimum by more than this (m) are counted: bg512's optima have 2 decimals. */
+    constexpr double kOptimumRounding = 0.01;
 
     struct MapSet
     {
@@ -75,6 +83,10 @@ namespace
         {"Berlin_0_512", "street/Berlin_0_512.map", "street/Berlin_0_512.map.scen", "octile"},
         {"AcrosstheCape", "sc1/AcrosstheCape.map", "sc1/AcrosstheCape.map.scen", "octile"},
         {"AcrosstheCape (any-angle)", "sc1/AcrosstheCape.map", "anyangle/AcrosstheCape.map.scen", "any-angle"},
+        // MAPF maps: every agent's line is a single-agent query with its own octile optimum (README).
+        {"random-32-32-20", "mapf/random-32-32-20.map", "mapf/random-32-32-20-random-1.scen", "octile"},
+        {"maze-32-32-2", "mapf/maze-32-32-2.map", "mapf/maze-32-32-2-random-1.scen", "octile"},
+        {"room-32-32-4", "mapf/room-32-32-4.map", "mapf/room-32-32-4-random-1.scen", "octile"},
     };
 
     std::vector<Problem> readScenario(const std::string &file)
@@ -113,25 +125,39 @@ namespace
 
     struct Query
     {
-        bool solved{false};
-        bool valid{false};
+        ob::PlannerStatus status{ob::PlannerStatus::UNKNOWN};
+        bool solved{false};  ///< an exact solution path came back
+        bool valid{false};   ///< ... and it passes both exact checks at the planning radius
+        bool checkersDisagree{false};  ///< World::isSegmentFree and the grid audit judged a path differently
         double seconds{0.0};
         double length{0.0};
+        double simplifySeconds{0.0};
         double simplifiedLength{0.0};
         bool simplifiedValid{false};
     };
 
-    bool pathFree(const bgonav::World &world, const og::PathGeometric &path, double radius)
+    /** The path passes World::isSegmentFree (the FCL world the planners check) and the grid audit; a
+        disagreement between the two is recorded, since it would mean one of them is wrong. */
+    bool pathFree(const bgonav::World &world, const bgonav::OccupancyGrid &grid, const og::PathGeometric &path,
+                  double radius, bool &disagree)
     {
         const auto &space = *path.getSpaceInformation()->getStateSpace();
-        for (std::size_t i = 1; i < path.getStateCount(); ++i)
-            if (!world.isSegmentFree(bgonav::statePosition(space, path.getState(i - 1)),
-                                     bgonav::statePosition(space, path.getState(i)), radius))
-                return false;
-        return path.getStateCount() >= 2;
+        std::vector<Eigen::Vector2d> points;
+        bool worldFree = path.getStateCount() >= 2;
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            points.push_back(bgonav::statePosition(space, path.getState(i)).head<2>());
+            if (i > 0 && worldFree)
+                worldFree = world.isSegmentFree(bgonav::statePosition(space, path.getState(i - 1)),
+                                                bgonav::statePosition(space, path.getState(i)), radius);
+        }
+        const bool gridFree = bgonav::benchmark::pathClearOfGrid(grid, points, radius);
+        disagree = disagree || worldFree != gridFree;
+        return worldFree && gridFree;
     }
 
     Query runQuery(const bgonav::Scenario &scenario, const std::shared_ptr<const bgonav::World> &world,
+                   const bgonav::OccupancyGrid &grid,
                    const Eigen::Vector3d &start, const Eigen::Vector3d &goal, const std::string &planner,
                    double timeLimit, std::uint32_t seed, bool simplify)
     {
@@ -146,20 +172,22 @@ namespace
 
         Query q;
         const auto t0 = std::chrono::steady_clock::now();
-        const ob::PlannerStatus status = p->solve(ob::timedPlannerTerminationCondition(timeLimit));
+        q.status = p->solve(ob::timedPlannerTerminationCondition(timeLimit));
         q.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        q.solved = status == ob::PlannerStatus::EXACT_SOLUTION && setup->haveExactSolutionPath();
+        q.solved = q.status == ob::PlannerStatus::EXACT_SOLUTION && setup->haveExactSolutionPath();
         if (!q.solved)
             return q;
         og::PathGeometric &path = setup->getSolutionPath();
         q.length = path.length();
-        q.valid = pathFree(*world, path, radius);
+        q.valid = pathFree(*world, grid, path, radius, q.checkersDisagree);
         if (simplify)
         {
             // simplifyMax's loop, stopped after the time limit (unbounded simplifyMax can run forever on long paths)
+            const auto s0 = std::chrono::steady_clock::now();
             setup->getPathSimplifier()->simplify(path, ob::timedPlannerTerminationCondition(timeLimit));
+            q.simplifySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
             q.simplifiedLength = setup->getSolutionPath().length();
-            q.simplifiedValid = pathFree(*world, setup->getSolutionPath(), radius);
+            q.simplifiedValid = pathFree(*world, grid, setup->getSolutionPath(), radius, q.checkersDisagree);
         }
         return q;
     }
@@ -191,23 +219,84 @@ namespace
         return items;
     }
 
+    /** What one table row aggregates: one planner (or its simplified paths) on one map. */
+    struct Tally
+    {
+        std::size_t problems{0}, success{0}, withinCommonLimit{0}, timeouts{0}, invalid{0}, other{0};
+        std::size_t belowOptimum{0};
+        std::vector<double> times, ratios;
+
+        void add(const Query &q, bool valid, double seconds, double length, double optimum, double commonLimit)
+        {
+            ++problems;
+            if (!q.solved)
+            {
+                // OMPL's RRTConnect reports its nearest approach as an approximate solution when time runs out
+                const bool outOfTime = q.status == ob::PlannerStatus::TIMEOUT ||
+                                       q.status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+                (outOfTime ? timeouts : other) += 1;
+                return;
+            }
+            if (!valid)
+            {
+                ++invalid;
+                return;
+            }
+            ++success;
+            withinCommonLimit += seconds <= commonLimit ? 1 : 0;
+            times.push_back(seconds);
+            if (optimum > 0.0)
+            {
+                ratios.push_back(length / optimum);
+                belowOptimum += length < optimum - kOptimumRounding ? 1 : 0;
+            }
+        }
+    };
+
+    std::string tableHeader(double commonLimit)
+    {
+        return "| map | size | reference | planner | success | success within " + fmt("%g", commonLimit) +
+               " s | failures: time out / invalid path / other | median time (ms) | max time (ms) | median length / "
+               "optimum | min - max length / optimum |\n|---|---|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
+    }
+
+    std::string tableRow(const std::string &map, const std::string &size, const std::string &reference,
+                         const std::string &planner, const Tally &t)
+    {
+        const auto [lo, hi] = std::minmax_element(t.ratios.begin(), t.ratios.end());
+        std::ostringstream row;
+        row << "| " << map << " | " << size << " | " << reference << " | " << planner << " | " << t.success << "/"
+            << t.problems << " | " << t.withinCommonLimit << "/" << t.problems << " | " << t.timeouts << " / "
+            << t.invalid << " / " << t.other << " | "
+            << fmt("%.2f", median(t.times) * 1000.0) << " | "
+            << fmt("%.2f", t.times.empty() ? NAN : *std::max_element(t.times.begin(), t.times.end()) * 1000.0)
+            << " | " << fmt("%.4f", median(t.ratios)) << " | "
+            << (t.ratios.empty() ? std::string("-") : fmt("%.4f", *lo) + " - " + fmt("%.4f", *hi)) << " |\n";
+        return row.str();
+    }
+
     int usage(const char *error)
     {
         std::cerr << "public_maps_benchmark: " << error
-                  << "\nusage: public_maps_benchmark [--quick] [--problems N] [--time-limit S] [--maps a,b] "
-                     "[--planners a,b] [--seed S] [--out FILE.md]\n";
+                  << "\nusage: public_maps_benchmark [--quick] [--problems N] [--time-limit S] [--astar-time-limit S] "
+                     "[--maps a,b] [--planners a,b] [--seed S] [--out FILE.md] [--csv FILE.csv]\n";
         return 2;
     }
 }  // namespace
 
 int main(int argc, char **argv)
 {
+    const auto begin = std::chrono::steady_clock::now();
+    const std::string loadBefore = bgonav::benchmark::loadAverage();
     std::size_t problemsPerMap = 100;
     double timeLimit = 1.0;
+    // A* is the reference that checks this problem model against the octile optima, so by default it gets the
+    // time to finish every problem (its slowest here is a few seconds); "success within" compares at the common limit.
+    double latticeTimeLimit = 10.0;
     std::vector<std::string> planners{"bgo-rrt-connect", "rrt-connect", "astar"};
     std::vector<std::string> mapFilter;
     std::uint32_t seed = 1;
-    std::string outFile;
+    std::string outFile, csvFile;
     bool quick = false;
     for (int i = 1; i < argc; ++i)
     {
@@ -219,6 +308,8 @@ int main(int argc, char **argv)
             problemsPerMap = std::size_t(std::max(1, std::atoi(argv[++i])));
         else if (arg == "--time-limit" && hasValue)
             timeLimit = std::atof(argv[++i]);
+        else if (arg == "--astar-time-limit" && hasValue)
+            latticeTimeLimit = std::atof(argv[++i]);
         else if (arg == "--maps" && hasValue)
             mapFilter = splitList(argv[++i]);
         else if (arg == "--planners" && hasValue)
@@ -227,23 +318,40 @@ int main(int argc, char **argv)
             seed = std::uint32_t(std::max(1, std::atoi(argv[++i])));
         else if (arg == "--out" && hasValue)
             outFile = argv[++i];
+        else if (arg == "--csv" && hasValue)
+            csvFile = argv[++i];
         else
             return usage(("unknown or incomplete option " + arg).c_str());
     }
     if (!(timeLimit > 0.0))
         return usage("--time-limit must be positive");
+    if (!(latticeTimeLimit > 0.0))
+        return usage("--astar-time-limit must be positive");
+    for (const auto &name : mapFilter)
+        if (std::none_of(kMaps.begin(), kMaps.end(), [&](const MapSet &m) { return m.label == name; }))
+            return usage(("no map '" + name + "' (see kMaps for the labels)").c_str());
     if (quick)
     {
         problemsPerMap = std::min<std::size_t>(problemsPerMap, 5);
         if (mapFilter.empty())
             mapFilter = {"den312d", "AcrosstheCape (any-angle)"};
     }
+    auto isLattice = [](const std::string &planner) { return planner == "astar" || planner == "dijkstra"; };
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const std::string dataDir = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/";
+    std::ofstream csv;
+    if (!csvFile.empty())
+    {
+        csv.open(csvFile);
+        csv << "map,problem,bucket,planner,status,solved,valid,seconds,length,optimum,simplify_seconds,"
+               "simplified_length,simplified_valid\n";
+    }
 
     std::ostringstream table;
-    table << "| map | size | reference | planner | solved | median time (ms) | median length / optimum | "
-             "max length / optimum | exact-valid |\n|---|---|---|---|---|---|---|---|---|\n";
+    table << tableHeader(timeLimit);
+    std::vector<std::string> rowNames;
+    std::size_t checkerDisagreements = 0;
+    std::vector<Tally> pooled;  // per row name, over the octile maps
     for (const auto &set : kMaps)
     {
         if (!mapFilter.empty() && std::find(mapFilter.begin(), mapFilter.end(), set.label) == mapFilter.end())
@@ -259,62 +367,110 @@ int main(int argc, char **argv)
         scenario.grid = grid;
         auto world = std::make_shared<const bgonav::World>(scenario.makeWorld());
         const std::vector<Problem> problems = spread(readScenario(dataDir + set.scenFile), problemsPerMap);
-        std::cerr << set.label << ": " << grid.width << "x" << grid.height << ", " << scenario.boxes.size()
-                  << " boxes, " << problems.size() << " problems (buckets " << problems.front().bucket << ".."
-                  << problems.back().bucket << ")" << std::endl;
+        const std::string size = std::to_string(grid.width) + "x" + std::to_string(grid.height);
+        std::cerr << set.label << ": " << size << ", " << scenario.boxes.size() << " boxes, " << problems.size()
+                  << " problems (buckets " << problems.front().bucket << ".." << problems.back().bucket << ")"
+                  << std::endl;
 
         for (const auto &planner : planners)
         {
             const bool simplify = planner == "rrt-connect";
-            std::vector<double> times, ratios, simplifiedRatios;
-            std::size_t solved = 0, valid = 0, simplifiedValid = 0;
+            const double limit = isLattice(planner) ? latticeTimeLimit : timeLimit;
+            Tally raw, simplified;
+            const auto plannerBegin = std::chrono::steady_clock::now();
             for (std::size_t k = 0; k < problems.size(); ++k)
             {
                 const Problem &p = problems[k];
                 const Eigen::Vector2d s = bgonav::movingAiCellCenter(grid, p.sx, p.sy);
                 const Eigen::Vector2d g = bgonav::movingAiCellCenter(grid, p.gx, p.gy);
-                const Query q = runQuery(scenario, world, {s.x(), s.y(), 0.0}, {g.x(), g.y(), 0.0}, planner, timeLimit,
-                                         seed + std::uint32_t(k), simplify);
-                if (!q.solved)
-                    continue;
-                ++solved;
-                valid += q.valid ? 1 : 0;
-                times.push_back(q.seconds);
-                if (p.optimum > 0.0)
-                    ratios.push_back(q.length / p.optimum);
+                const Query q = runQuery(scenario, world, grid, {s.x(), s.y(), 0.0}, {g.x(), g.y(), 0.0}, planner,
+                                         limit, seed + std::uint32_t(k), simplify);
+                checkerDisagreements += q.checkersDisagree ? 1 : 0;
+                raw.add(q, q.valid, q.seconds, q.length, p.optimum, timeLimit);
                 if (simplify)
-                {
-                    simplifiedValid += q.simplifiedValid ? 1 : 0;
-                    if (p.optimum > 0.0)
-                        simplifiedRatios.push_back(q.simplifiedLength / p.optimum);
-                }
+                    simplified.add(q, q.simplifiedValid, q.seconds + q.simplifySeconds, q.simplifiedLength, p.optimum,
+                                   timeLimit);
+                if (csv.is_open())
+                    csv << '"' << set.label << "\"," << k << ',' << p.bucket << ',' << planner << ','
+                        << q.status.asString() << ',' << q.solved << ',' << q.valid << ',' << q.seconds << ','
+                        << q.length << ',' << p.optimum << ',' << q.simplifySeconds << ',' << q.simplifiedLength << ','
+                        << q.simplifiedValid << std::endl;
             }
-            auto row = [&](const std::string &name, const std::vector<double> &r, std::size_t v) {
-                table << "| " << set.label << " | " << grid.width << "x" << grid.height << " | " << set.reference
-                      << " | " << name << " | " << solved << "/" << problems.size() << " | "
-                      << fmt("%.2f", median(times) * 1000.0) << " | " << fmt("%.4f", median(r)) << " | "
-                      << fmt("%.4f", r.empty() ? NAN : *std::max_element(r.begin(), r.end())) << " | " << v << "/"
-                      << solved << " |\n";
-            };
-            row(planner, ratios, valid);
+            std::vector<std::pair<std::string, const Tally *>> rows{{planner, &raw}};
             if (simplify)
-                row(planner + " + simplify", simplifiedRatios, simplifiedValid);
-            std::cerr << "  " << planner << ": " << solved << "/" << problems.size() << std::endl;
+                rows.emplace_back(planner + " + simplify", &simplified);
+            for (const auto &[name, tally] : rows)
+            {
+                table << tableRow(set.label, size, set.reference, name, *tally);
+                if (set.reference != "octile")
+                    continue;
+                const auto index = std::size_t(std::find(rowNames.begin(), rowNames.end(), name) - rowNames.begin());
+                if (index == rowNames.size())
+                {
+                    rowNames.push_back(name);
+                    pooled.emplace_back();
+                }
+                Tally &all = pooled[index];
+                all.problems += tally->problems, all.success += tally->success, all.timeouts += tally->timeouts;
+                all.withinCommonLimit += tally->withinCommonLimit;
+                all.invalid += tally->invalid, all.other += tally->other, all.belowOptimum += tally->belowOptimum;
+                all.times.insert(all.times.end(), tally->times.begin(), tally->times.end());
+                all.ratios.insert(all.ratios.end(), tally->ratios.begin(), tally->ratios.end());
+            }
+            std::cerr << "  " << planner << ": " << raw.success << "/" << problems.size() << " in "
+                      << fmt("%.0f", std::chrono::duration<double>(std::chrono::steady_clock::now() - plannerBegin)
+                                         .count())
+                      << " s" << std::endl;
         }
     }
+
+    std::ostringstream notes;
+    notes << "\nAll octile maps pooled (the any-angle rows are left out: their reference is a different optimum):\n\n"
+          << tableHeader(timeLimit);
+    for (std::size_t i = 0; i < rowNames.size(); ++i)
+        notes << tableRow("all octile maps", "-", "octile", rowNames[i], pooled[i]);
+    notes << "\nPaths shorter than the octile optimum by more than " << kOptimumRounding
+          << " m (the scenario files round it to 2-8 decimals): any-angle paths leave the 8-connected lattice and may "
+             "pass a blocked cell's corner at the planning radius, so the octile optimum bounds only lattice paths "
+             "from below:";
+    for (std::size_t i = 0; i < rowNames.size(); ++i)
+        notes << (i ? ";" : "") << " " << rowNames[i] << " " << pooled[i].belowOptimum << " of "
+              << pooled[i].ratios.size();
+    notes << ". Queries where World::isSegmentFree and the grid audit judged a returned path differently: "
+          << checkerDisagreements << ".\n";
+
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     std::ostringstream header;
-    header << "Moving AI maps: " << problemsPerMap << " problems per map (spread over the buckets), time limit "
-           << timeLimit << " s, planning radius 1 mm, seed " << seed << ".\n\n";
-    std::cout << header.str() << table.str();
+    header << bgonav::benchmark::provenanceLine(bgonav::benchmark::commandLine(argc, argv), wall, loadBefore)
+           << "\n\nMoving AI maps: " << problemsPerMap
+           << " problems per map spread over the buckets sorted by length (the smallest and the largest bucket "
+              "always included), time limit "
+           << timeLimit << " s per query";
+    if (latticeTimeLimit != timeLimit)
+        header << " (astar: " << latticeTimeLimit << " s, so that the reference planner finishes every problem; "
+               << "\"success within " << timeLimit << " s\" compares all planners at the same budget)";
+    header << ", planning radius 1 mm, 1 cell = 1 m, start and goal at cell centres, seed " << seed
+           << " (problem k uses seed + k).\n\n"
+           << "Success = an exact path within the time limit that passes two exact collision checks at the planning "
+              "radius: World::isSegmentFree on the merged boxes the planners use, and an audit against the grid's "
+              "blocked cells (exact segment-square distance); a returned path that fails either counts as \"invalid "
+              "path\"; \"time out\" = no exact path when the limit ran out (RRTConnect then returns an approximate "
+              "one). Time = Planner::solve() wall time of the successful queries; for \"rrt-connect + simplify\" "
+              "solve + OMPL PathSimplifier::simplify (the simplifyMax loop, stopped after the time limit). Length / "
+              "optimum over the successful queries, against the scenario's octile optimum (8-connected, no corner "
+              "cutting) or, for \"AcrosstheCape (any-angle)\", the GPPC any-angle optimum (defined between cell "
+              "corners, so a cell-centre path can be slightly above it even when optimal).\n\n";
+    std::cout << header.str() << table.str() << notes.str();
     if (!outFile.empty())
     {
         std::ofstream out(outFile);
-        out << header.str() << table.str();
+        out << header.str() << table.str() << notes.str();
         if (!out)
         {
             std::cerr << "public_maps_benchmark: cannot write " << outFile << std::endl;
             return 1;
         }
     }
+    std::cerr << "done in " << fmt("%.0f", wall) << " s" << std::endl;
     return 0;
 }

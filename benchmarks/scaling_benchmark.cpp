@@ -33,6 +33,7 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 
+#include "BenchmarkProvenance.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/world/OccupancyGrid.h"
@@ -215,6 +216,24 @@ namespace
         return sxy / sxx;
     }
 
+    /** How a fitted exponent reads in words. */
+    std::string growthWords(double b)
+    {
+        if (!std::isfinite(b))
+            return "not fitted (fewer than two solved sizes)";
+        if (b < -0.1)
+            return "falling";
+        if (b < 0.25)
+            return "nearly flat";
+        if (b < 0.8)
+            return "sublinear";
+        if (b <= 1.2)
+            return "about linear";
+        if (b <= 1.6)
+            return "between linear and quadratic";
+        return "quadratic or faster";
+    }
+
     struct Row
     {
         std::string family, size, planner;
@@ -227,6 +246,8 @@ namespace
 
 int main(int argc, char **argv)
 {
+    const auto begin = std::chrono::steady_clock::now();
+    const std::string loadBefore = bgonav::benchmark::loadAverage();
     int runs = 3;
     double timeLimit = 20.0;
     bool quick = false;
@@ -284,32 +305,58 @@ int main(int argc, char **argv)
     for (int k : boxCounts)
         run("boxes", "1000 m, " + std::to_string(k) + " boxes", double(k), boxWorld(k, 11));
 
-    std::ostringstream out;
-    out << "Scaling: " << runs << " runs per sampling planner (1 for A*), time limit " << timeLimit
-        << " s, medians of the solved runs.\n\n"
-        << "| family | map | FCL boxes | planner | solved | median time (ms) | median peak RSS added (MB) | median "
-           "graph vertices |\n|---|---|---|---|---|---|---|---|\n";
-    for (const auto &r : rows)
-        out << "| " << r.family << " | " << r.size << " | " << r.boxes << " | " << r.planner << " | " << r.solved << "/"
-            << r.runs << " | " << fmt("%.2f", r.time * 1000) << " | " << fmt("%.2f", r.peak) << " | "
-            << fmt("%.0f", r.vertices) << " |\n";
-    out << "\nGrowth exponent b in time ~ n^b (least squares on log-log; n = cells for grids, boxes for box worlds):\n\n"
-        << "| planner | grid: b vs cells | boxes: b vs boxes | grid: memory b vs cells |\n|---|---|---|---|\n";
+    struct Fit
+    {
+        std::string planner;
+        double gridTime, gridMemory, boxTime, boxMemory;
+    };
+    std::vector<Fit> fits;
     for (const auto &planner : planners)
     {
-        std::vector<double> gx, gy, gm, bx, by;
+        std::vector<double> gx, gt, gm, bx, bt, bm;
         for (const auto &r : rows)
         {
             if (r.planner != planner)
                 continue;
             if (r.family == "grid")
-                gx.push_back(r.x), gy.push_back(r.time), gm.push_back(r.peak);
+                gx.push_back(r.x), gt.push_back(r.time), gm.push_back(r.peak);
             else
-                bx.push_back(r.x), by.push_back(r.time);
+                bx.push_back(r.x), bt.push_back(r.time), bm.push_back(r.peak);
         }
-        out << "| " << planner << " | " << fmt("%.2f", slope(gx, gy)) << " | " << fmt("%.2f", slope(bx, by)) << " | "
-            << fmt("%.2f", slope(gx, gm)) << " |\n";
+        fits.push_back({planner, slope(gx, gt), slope(gx, gm), slope(bx, bt), slope(bx, bm)});
     }
+
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    std::ostringstream out;
+    out << bgonav::benchmark::provenanceLine(bgonav::benchmark::commandLine(argc, argv), wall, loadBefore) << "\n\n"
+        << "Scaling: " << runs << " runs per sampling planner (1 for A*, which is deterministic), time limit "
+        << timeLimit << " s, medians of the solved runs. (a) Random grids of n x n cells, 10 % blocked (i.i.d., seed "
+           "7), 1 cell = 1 m, start and goal near opposite corners, planning radius 1 mm, A* on the cell-centre "
+           "lattice (1 m); the FCL world holds the blocked cells merged into boxes. (b) A 1000 m x 1000 m world "
+           "with k random boxes of 2-6 m (seed 11), planning radius 0.5 m, A* lattice 5 m (the same lattice for "
+           "every k, so only its collision checks get dearer). Every run is a forked child; peak RSS added = "
+           "VmHWM - VmRSS at the start of solve() (whole pages, allocator slack included).\n\n"
+        << "| family | map | FCL boxes | planner | solved | median time (ms) | median peak RSS added (MB) | median "
+           "graph vertices |\n|---|---|---|---|---|---:|---:|---:|\n";
+    for (const auto &r : rows)
+        out << "| " << r.family << " | " << r.size << " | " << r.boxes << " | " << r.planner << " | " << r.solved << "/"
+            << r.runs << " | " << fmt("%.2f", r.time * 1000) << " | " << fmt("%.2f", r.peak) << " | "
+            << fmt("%.0f", r.vertices) << " |\n";
+    out << "\nGrowth exponent b in cost ~ n^b (least-squares slope on log-log over the solved sizes; n = cells for "
+           "the grids, boxes for the box worlds):\n\n"
+        << "| planner | grid: time b vs cells | grid: memory b vs cells | boxes: time b vs boxes | boxes: memory b vs "
+           "boxes |\n|---|---:|---:|---:|---:|\n";
+    for (const auto &f : fits)
+        out << "| " << f.planner << " | " << fmt("%.2f", f.gridTime) << " | " << fmt("%.2f", f.gridMemory) << " | "
+            << fmt("%.2f", f.boxTime) << " | " << fmt("%.2f", f.boxMemory) << " |\n";
+    out << "\nHow the cost grows (from the exponents above; on the grids the number of FCL boxes grows with the "
+           "cells too, so a sampling planner's time mixes more collision geometry with longer paths):\n\n";
+    for (const auto &f : fits)
+        out << "- " << f.planner << ": time " << growthWords(f.gridTime) << " in the number of cells (b = "
+            << fmt("%.2f", f.gridTime) << "), memory " << growthWords(f.gridMemory) << " (b = "
+            << fmt("%.2f", f.gridMemory) << "); in the number of boxes time " << growthWords(f.boxTime) << " (b = "
+            << fmt("%.2f", f.boxTime) << "), memory " << growthWords(f.boxMemory) << " (b = "
+            << fmt("%.2f", f.boxMemory) << ").\n";
     std::cout << out.str();
     if (!outFile.empty())
     {

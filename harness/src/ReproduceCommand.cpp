@@ -1,5 +1,6 @@
-// `bgonav reproduce`: re-runs the thesis's experiments T1-T6 in process and writes results.md, results.json
-// and one SVG per scenario. Options are checked, and the output folder is tried for writing, before any run.
+// `bgonav reproduce`: re-runs the thesis's experiments T1-T6 in process and writes results.md (ending with the
+// benchmark programs' fragments found in the output folder), results.json and one SVG per scenario. Options are
+// checked, and the output folder is tried for writing, before any run.
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -152,7 +153,8 @@ namespace bgonav::reproduce
         info.loadAfter = firstLine("/proc/loadavg");
         info.cpuSeconds = processCpuSeconds();
         const fs::path out(options.outDir);
-        writeText((out / "results.md").string(), resultsMarkdown(tables, options, info));
+        writeText((out / "results.md").string(),
+                  resultsMarkdown(tables, options, info) + fragmentsMarkdown(options.outDir));
         writeText((out / "results.json").string(), resultsJson(tables, options, info));
         progress << "wrote " << (out / "results.md").string() << " in " << info.wallSeconds << " s (CPU "
                  << info.cpuSeconds << " s)" << std::endl;

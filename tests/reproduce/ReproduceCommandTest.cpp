@@ -238,6 +238,20 @@ TEST_F(QuickReproduce, ExitsZeroAndWritesSixTablesWithTheThesisRows)
     }
 }
 
+TEST_F(QuickReproduce, EndsWithTheBenchmarkFragmentSectionsMissingInAFreshFolder)
+{
+    ASSERT_EQ(run_->exitCode, 0) << run_->err;
+    const std::string md = readText(out() / "results.md");
+    const auto t6 = md.find("\n## T6:");
+    ASSERT_NE(t6, std::string::npos);
+    for (const std::string file : {"public_maps.md", "scaling.md", "anytime.md"})
+    {
+        const auto line = md.find("`" + file + "` is missing: run `");
+        EXPECT_NE(line, std::string::npos) << file;
+        EXPECT_GT(line, t6) << file;
+    }
+}
+
 TEST_F(QuickReproduce, PrintsTheThesisNumbersAndRatiosBesideOurs)
 {
     ASSERT_EQ(run_->exitCode, 0) << run_->err;

@@ -114,6 +114,22 @@ namespace bgonav::reproduce
     std::string resultsMarkdown(const std::vector<Table> &tables, const Options &options, const RunInfo &info);
     std::string resultsJson(const std::vector<Table> &tables, const Options &options, const RunInfo &info);
 
+    /** \brief A markdown fragment that a benchmark program writes into the output folder (e.g. public_maps.md)
+        and results.md includes at its end. */
+    struct Fragment
+    {
+        std::string file;     ///< name in the output folder
+        std::string title;    ///< heading in results.md
+        std::string command;  ///< the command that writes it there (shown when it is missing)
+    };
+
+    /** \brief public_maps.md, scaling.md and anytime.md, with commands that write them into outDir. */
+    std::vector<Fragment> benchmarkFragments(const std::string &outDir);
+
+    /** \brief One section per fragment: its text verbatim when outDir holds it, else one line saying it is
+        missing and the command that makes it. */
+    std::string fragmentsMarkdown(const std::string &outDir);
+
     /** \brief Checks the options (InputError naming the option), creates outDir/figures and makes sure both
         can be written, before any experiment runs. */
     void validate(const Options &options);
