@@ -1,0 +1,609 @@
+// Anytime benchmark (issue 4): how long each planner takes until it holds a path within 5 % of the best length
+// known for the problem. BGO-RRT-Connect's first solution (with its own pruning, tightening and B-spline) against
+// OMPL's RRTConnect + PathSimplifier::simplifyMax (time = solve + simplify) at the scenario's range and at OMPL's
+// automatic range, and against RRT* and BIT*, which run for the whole budget and report every improvement through
+// ProblemDefinition::setIntermediateSolutionCallback (the time of an improvement is taken inside the callback).
+//
+// Problems: the thesis maps T1, T2, T3 (scenario files, their `planner:` block gives BGO-RRT-Connect's range and
+// attraction) and the largest-bucket problems of Moving AI den312d (between cell centres, as the octile optimum
+// is defined) and of the GPPC any-angle AcrosstheCape set (between cell corners, as the any-angle optimum is
+// defined). 1 m cells, planning radius 1 mm as in public_maps_benchmark; no planner block, so every planner keeps
+// its defaults (BGO-RRT-Connect's range is then automatic, and a "scenario range" RRTConnect row would repeat the
+// automatic one).
+//
+// Best length known = the minimum over the usable references and over every valid path any planner returned in
+// this run (RRT* and BIT* at the end of their budget included). References: on the box maps and den312d the
+// visibility graph over the boxes grown by a polygon containing the disc of radius r + 1 mm (a path with 1 mm to
+// spare, audited; at r itself it may squeeze through gaps exactly 2 r wide, which T2 has and no valid path can use)
+// and on den312d also the octile optimum (feasible, much longer); on AcrosstheCape the GPPC any-angle optimum, a
+// lower bound on this problem that is exact up to the 1 mm clearance (the visibility graph over its 4507 merged
+// boxes did not finish in 7 minutes).
+//
+// Every path returned is audited with World::isSegmentFree at the planning radius; an invalid path never counts.
+// Run r of every planner uses seed S + r (bgonav::reseedOmpl before the setup and the planner are built), and the
+// planners of one problem run interleaved (run r of each before run r + 1) so that machine load hits all alike.
+// All planners get the same path-length objective with a cost threshold of 0 (never satisfied, so RRT* and BIT*
+// use the whole budget); the one-shot planners get the budget as their time limit.
+//
+// usage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--out FILE.md]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/util/Console.h>
+
+#include "bgonav/harness/BenchSetup.h"
+#include "bgonav/harness/PlanRunner.h"
+#include "bgonav/ompl_plugins/PlannerRegistry.h"
+#include "bgonav/ompl_plugins/WorldValidity.h"
+#include "bgonav/world/OccupancyGrid.h"
+#include "bgonav/world/Scenario.h"
+#include "bgonav/world/VisibilityGraph.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    constexpr double kWithin = 1.05;
+
+    struct Reference
+    {
+        std::string text;
+        double length;
+        bool feasible;    ///< a valid path of this length exists (or exists up to < 1 mm): may be the best known
+        bool lowerBound;  ///< no valid path is shorter; a shorter path found would reveal a bug
+    };
+
+    struct Problem
+    {
+        std::string label;
+        bgonav::Scenario scenario;
+        std::shared_ptr<const bgonav::World> world;
+        double radius{0.};
+        Eigen::Vector3d start, goal;
+        bgonav::ParamMap bgoDefaults;  ///< the scenario's `planner:` block without its name
+        std::vector<Reference> references;
+    };
+
+    enum class Kind
+    {
+        FirstSolution,
+        Simplified,
+        Anytime
+    };
+
+    struct Config
+    {
+        std::string label;
+        std::string planner;
+        bgonav::ParamMap params;
+        Kind kind;
+        bool scenarioDefaults;  ///< apply the scenario's planner block where the planner declares the key
+    };
+
+    /** One run: every improvement as (seconds since solve() began, length); one point for one-shot planners. */
+    struct Run
+    {
+        bool solved{false};
+        bool valid{false};
+        double finalLength{kInf};
+        std::vector<std::pair<double, double>> trace;
+    };
+
+    bool pathFree(const bgonav::World &world, const og::PathGeometric &path, double radius)
+    {
+        const auto &space = *path.getSpaceInformation()->getStateSpace();
+        for (std::size_t i = 1; i < path.getStateCount(); ++i)
+            if (!world.isSegmentFree(bgonav::statePosition(space, path.getState(i - 1)),
+                                     bgonav::statePosition(space, path.getState(i)), radius))
+                return false;
+        return path.getStateCount() >= 2;
+    }
+
+    Run runOnce(const Problem &problem, const Config &config, std::uint32_t seed, double budget)
+    {
+        bgonav::reseedOmpl(seed);
+        auto setup = bgonav::makeScenarioSetup(problem.scenario, problem.world, problem.radius, problem.start,
+                                               problem.goal);
+        const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
+        auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+        objective->setCostThreshold(objective->identityCost());
+        setup->setOptimizationObjective(objective);
+        ob::PlannerPtr planner = bgonav::allocatePlanner(config.planner, si);
+        if (config.scenarioDefaults)
+            for (const auto &[key, value] : problem.bgoDefaults)
+                bgonav::applyPlannerParam(*planner, config.planner, key, value, false, problem.scenario.file,
+                                          "planner." + key);
+        for (const auto &[key, value] : config.params)
+            bgonav::applyPlannerParam(*planner, config.planner, key, value, true, "", key);
+        setup->setPlanner(planner);
+        setup->setup();
+        og::PathSimplifier simplifier(si);
+
+        Run run;
+        auto t0 = std::chrono::steady_clock::now();
+        auto elapsed = [&t0] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+        if (config.kind == Kind::Anytime)
+            setup->getProblemDefinition()->setIntermediateSolutionCallback(
+                [&](const ob::Planner *, const std::vector<const ob::State *> &, const ob::Cost &cost)
+                { run.trace.emplace_back(elapsed(), cost.value()); });
+        t0 = std::chrono::steady_clock::now();
+        const ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(budget));
+        run.solved = status == ob::PlannerStatus::EXACT_SOLUTION && setup->haveExactSolutionPath();
+        if (!run.solved)
+            return run;
+        og::PathGeometric path = setup->getSolutionPath();
+        if (config.kind == Kind::Simplified)
+            // simplifyMax's loop; the budget only guards against a loop that would not end
+            simplifier.simplify(path, ob::timedPlannerTerminationCondition(budget));
+        const double seconds = elapsed();
+        run.finalLength = path.length();
+        run.valid = pathFree(*problem.world, path, problem.radius);
+        if (config.kind != Kind::Anytime)
+            run.trace = {{seconds, run.finalLength}};
+        else if (run.trace.empty() || std::abs(run.trace.back().second - run.finalLength) > 1e-6 * run.finalLength)
+            std::cerr << "  warning: " << config.label << " seed " << seed << ": last reported cost "
+                      << (run.trace.empty() ? kInf : run.trace.back().second) << " != returned path length "
+                      << run.finalLength << std::endl;
+        return run;
+    }
+
+    double median(std::vector<double> v)
+    {
+        if (v.empty())
+            return std::nan("");
+        std::sort(v.begin(), v.end());
+        const std::size_t n = v.size();
+        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    }
+
+    /** Seconds until the run first held a valid path no longer than limit; +inf when it never did. */
+    double timeToWithin(const Run &run, double limit)
+    {
+        if (!run.valid)
+            return kInf;
+        for (const auto &[seconds, length] : run.trace)
+            if (length <= limit)
+                return seconds;
+        return kInf;
+    }
+
+    struct Summary
+    {
+        int runs{0}, solved{0}, invalid{0}, reached{0};
+        double reachedMedian{kInf}, missesInfMedian{kInf}, firstTime{kInf}, firstRatio{kInf}, finalRatio{kInf};
+    };
+
+    Summary summarize(const std::vector<Run> &runs, double best)
+    {
+        Summary s;
+        s.runs = int(runs.size());
+        std::vector<double> reached, all, firstTimes, firstRatios, finalRatios;
+        for (const Run &run : runs)
+        {
+            const double t = timeToWithin(run, kWithin * best);
+            all.push_back(t);
+            if (std::isfinite(t))
+                reached.push_back(t);
+            if (!run.solved)
+                continue;
+            ++s.solved;
+            s.invalid += run.valid ? 0 : 1;
+            if (!run.valid || run.trace.empty())
+                continue;
+            firstTimes.push_back(run.trace.front().first);
+            firstRatios.push_back(run.trace.front().second / best);
+            finalRatios.push_back(run.finalLength / best);
+        }
+        s.reached = int(reached.size());
+        s.reachedMedian = median(reached);
+        s.missesInfMedian = median(all);
+        s.firstTime = median(firstTimes);
+        s.firstRatio = median(firstRatios);
+        s.finalRatio = median(finalRatios);
+        return s;
+    }
+
+    std::string fmt(const char *pattern, double value)
+    {
+        if (std::isnan(value))
+            return "-";
+        if (std::isinf(value))
+            return "∞";
+        char buffer[64];
+        std::snprintf(buffer, sizeof buffer, pattern, value);
+        return buffer;
+    }
+
+    /** planner / BGO: > 1 means BGO-RRT-Connect is faster. */
+    std::string ratio(double planner, double bgo)
+    {
+        if (std::isnan(planner) || std::isnan(bgo) || (std::isinf(planner) && std::isinf(bgo)))
+            return "n/a";
+        if (std::isinf(planner))
+            return "∞";
+        return fmt("%.2f", planner / bgo);
+    }
+
+    std::shared_ptr<const bgonav::World> worldOf(const bgonav::Scenario &s)
+    {
+        return std::make_shared<const bgonav::World>(s.makeWorld());
+    }
+
+    std::string lengthText(const char *what, double length)
+    {
+        char text[200];
+        std::snprintf(text, sizeof text, "%s %.3f m", what, length);
+        return text;
+    }
+
+    /** The visibility-graph references (world/VisibilityGraph.h). At the planning radius itself its segments may
+        touch the grown boxes, so it may pass a gap exactly 2 r wide, which no valid path can use (T2 has such gaps):
+        that length is shown, not used. At r + 1 mm such gaps close and the path keeps 1 mm to spare; it is used once
+        every segment passes World::isSegmentFree at r. The inscribed-octagon length is a lower bound (not a path). */
+    void addVisibilityReferences(Problem &p, bool withLowerBound)
+    {
+        constexpr double kSpare = 1e-3;
+        const auto t0 = std::chrono::steady_clock::now();
+        const bgonav::ReferencePath spare =
+            bgonav::shortestReferencePath2D(*p.world, p.start, p.goal, p.radius + kSpare);
+        bool valid = spare.points.size() >= 2;
+        for (std::size_t i = 1; valid && i < spare.points.size(); ++i)
+            valid = p.world->isSegmentFree({spare.points[i - 1].x(), spare.points[i - 1].y(), 0.},
+                                           {spare.points[i].x(), spare.points[i].y(), 0.}, p.radius);
+        p.references.push_back({lengthText(valid ? "visibility graph at r + 1 mm (a path with 1 mm to spare, every "
+                                                   "segment checked with World::isSegmentFree at r):"
+                                                 : "visibility graph at r + 1 mm, FAILED World::isSegmentFree (not used):",
+                                           spare.length),
+                                spare.length, valid, false});
+        const double touching = bgonav::shortestPathLength2D(*p.world, p.start, p.goal, p.radius);
+        p.references.push_back({lengthText("visibility graph at r, touching allowed (may use gaps exactly 2 r wide; "
+                                           "not used):",
+                                           touching),
+                                touching, false, false});
+        if (withLowerBound)
+        {
+            const double lower = bgonav::shortestPathLowerBound2D(*p.world, p.start, p.goal, p.radius);
+            p.references.push_back(
+                {lengthText("visibility graph, inscribed octagon (lower bound, not a path):", lower), lower, false, true});
+        }
+        std::cerr << p.label << ": visibility graphs in "
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s" << std::endl;
+    }
+
+    Problem thesisProblem(const std::string &file, const std::string &name)
+    {
+        Problem p;
+        const std::string path = std::string(BGONAV_SOURCE_DIR) + "/maps/" + file;
+        p.scenario = bgonav::loadScenario(path);
+        p.label = name + " (maps/" + file + ")";
+        p.world = worldOf(p.scenario);
+        p.radius = p.scenario.planningRadius();
+        p.start = p.scenario.start;
+        p.goal = p.scenario.goal;
+        p.bgoDefaults = bgonav::readPlannerSettings(path).params;
+        addVisibilityReferences(p, true);
+        return p;
+    }
+
+    struct ScenLine
+    {
+        int bucket{0}, sx{0}, sy{0}, gx{0}, gy{0};
+        double optimum{0.};
+    };
+
+    std::vector<ScenLine> largestBucket(const std::string &file, std::size_t count)
+    {
+        std::ifstream in(file);
+        if (!in)
+            throw std::runtime_error("cannot open " + file);
+        std::vector<ScenLine> lines;
+        for (std::string line; std::getline(in, line);)
+        {
+            std::istringstream fields(line);
+            ScenLine s;
+            std::string map;
+            int w = 0, h = 0;
+            if (fields >> s.bucket >> map >> w >> h >> s.sx >> s.sy >> s.gx >> s.gy >> s.optimum)
+                lines.push_back(s);
+        }
+        if (lines.empty())
+            throw std::runtime_error("no problems in " + file);
+        const int top = std::max_element(lines.begin(), lines.end(), [](auto &a, auto &b) { return a.bucket < b.bucket; })
+                            ->bucket;
+        std::vector<ScenLine> picked;
+        for (const auto &s : lines)
+            if (s.bucket == top && picked.size() < count)
+                picked.push_back(s);
+        return picked;
+    }
+
+    /** Moving AI problems of the largest bucket, planning radius 1 mm (see public_maps_benchmark). */
+    std::vector<Problem> movingAiProblems(const std::string &label, const std::string &mapFile,
+                                          const std::string &scenFile, bool anyAngle, std::size_t count)
+    {
+        const std::string dir = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/";
+        const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(dir + mapFile, 1.0);
+        bgonav::Scenario scenario;
+        scenario.file = "movingai/" + mapFile;
+        scenario.dimension = 2;
+        scenario.bounds = grid.bounds();
+        scenario.boxes = bgonav::mergeOccupiedCells(grid);
+        scenario.uavRadius = 0.;
+        scenario.inflation = 0.;
+        scenario.grid = grid;
+        auto world = worldOf(scenario);
+        std::vector<Problem> problems;
+        for (const ScenLine &s : largestBucket(dir + scenFile, count))
+        {
+            Problem p;
+            std::ostringstream name;
+            name << label << " bucket " << s.bucket << " (" << s.sx << "," << s.sy << ")->(" << s.gx << "," << s.gy
+                 << "), " << grid.width << "x" << grid.height << ", " << scenario.boxes.size() << " boxes";
+            p.label = name.str();
+            p.scenario = scenario;
+            p.world = world;
+            p.radius = 1e-3;
+            if (anyAngle)
+            {
+                // GPPC any-angle problems join cell corners: corner (x, y) of Moving AI is (x, H - y) here.
+                p.start = {double(s.sx), double(grid.height - s.sy), 0.};
+                p.goal = {double(s.gx), double(grid.height - s.gy), 0.};
+                p.references.push_back(
+                    {lengthText("GPPC any-angle optimum (corner to corner; that model lets paths touch blocked cells, "
+                                "the 1 mm radius here forbids it, which adds well under 1 mm per corner):",
+                                s.optimum),
+                     s.optimum, true, true});
+                problems.push_back(p);
+                continue;
+            }
+            const Eigen::Vector2d a = bgonav::movingAiCellCenter(grid, s.sx, s.sy);
+            const Eigen::Vector2d b = bgonav::movingAiCellCenter(grid, s.gx, s.gy);
+            p.start = {a.x(), a.y(), 0.};
+            p.goal = {b.x(), b.y(), 0.};
+            addVisibilityReferences(p, false);
+            p.references.push_back(
+                {lengthText("octile optimum (8-connected cell centres; upper bound):", s.optimum), s.optimum, true, false});
+            problems.push_back(p);
+        }
+        return problems;
+    }
+
+    std::vector<Config> configsFor(const Problem &problem)
+    {
+        std::vector<Config> configs{{"BGO-RRT-Connect (first solution)", "bgo-rrt-connect", {}, Kind::FirstSolution, true}};
+        const auto range = problem.bgoDefaults.find("range");
+        if (range != problem.bgoDefaults.end())
+            configs.push_back({"RRTConnect (range " + range->second + ") + simplifyMax", "rrt-connect",
+                               {{"range", range->second}}, Kind::Simplified, false});
+        configs.push_back({"RRTConnect (auto range) + simplifyMax", "rrt-connect", {}, Kind::Simplified, false});
+        configs.push_back({"RRT* (OMPL defaults)", "rrt-star", {}, Kind::Anytime, false});
+        configs.push_back({"BIT* (OMPL defaults)", "bit-star", {}, Kind::Anytime, false});
+        return configs;
+    }
+
+    std::string commandLine(int argc, char **argv)
+    {
+        std::string text = "anytime_benchmark";
+        for (int i = 1; i < argc; ++i)
+            text += std::string(" ") + argv[i];
+        return text;
+    }
+
+    std::string shell(const std::string &command)
+    {
+        FILE *pipe = ::popen(command.c_str(), "r");
+        if (!pipe)
+            return "";
+        std::string out;
+        char buffer[256];
+        while (std::fgets(buffer, sizeof buffer, pipe))
+            out += buffer;
+        ::pclose(pipe);
+        while (!out.empty() && (out.back() == '\n' || out.back() == ' '))
+            out.pop_back();
+        return out;
+    }
+
+    /** HEAD of the source tree and whether the sources this program is built from differ from it. */
+    std::string sourceState()
+    {
+        const std::string git = std::string("git -C '") + BGONAV_SOURCE_DIR + "' ";
+        const std::string head = shell(git + "rev-parse --short=7 HEAD 2>/dev/null");
+        if (head.empty())
+            return "an unknown commit (no git)";
+        const std::string dirty = shell(git + "status --porcelain -- world ompl_plugins harness/src harness/include "
+                                              "benchmarks/anytime_benchmark.cpp 2>/dev/null");
+        return head + (dirty.empty() ? " (world/, ompl_plugins/, harness/ and this program unmodified)"
+                                     : " (with uncommitted changes in world/, ompl_plugins/, harness/ or this program)");
+    }
+
+    int usage(const std::string &error)
+    {
+        std::cerr << "anytime_benchmark: " << error
+                  << "\nusage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--out FILE.md]\n";
+        return 2;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    int runs = 50;
+    double budget = 5.0;
+    std::uint32_t seed = 1;
+    bool quick = false;
+    std::string outFile;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string arg = argv[i];
+        const bool hasValue = i + 1 < argc;
+        if (arg == "--quick")
+            quick = true;
+        else if (arg == "--runs" && hasValue)
+            runs = std::atoi(argv[++i]);
+        else if (arg == "--budget" && hasValue)
+            budget = std::atof(argv[++i]);
+        else if (arg == "--seed" && hasValue)
+            seed = std::uint32_t(std::atol(argv[++i]));
+        else if (arg == "--out" && hasValue)
+            outFile = argv[++i];
+        else
+            return usage("unknown or incomplete option " + arg);
+    }
+    if (runs < 1)
+        return usage("--runs must be at least 1");
+    if (!(budget > 0.))
+        return usage("--budget must be positive");
+    if (seed < 1)
+        return usage("--seed must be at least 1");
+    if (quick)
+    {
+        runs = std::min(runs, 5);
+        budget = std::min(budget, 1.0);
+    }
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const auto wall0 = std::chrono::steady_clock::now();
+
+    std::vector<Problem> problems;
+    try
+    {
+        problems.push_back(thesisProblem("t1_narrow_corridor.yaml", "T1"));
+        problems.push_back(thesisProblem("t2_complex_obstacles.yaml", "T2"));
+        problems.push_back(thesisProblem("t3_bidirectional.yaml", "T3"));
+        const std::size_t perMap = quick ? 1 : 2;
+        for (auto &p : movingAiProblems("den312d", "dao/den312d.map", "dao/den312d.map.scen", false, perMap))
+            problems.push_back(p);
+        for (auto &p : movingAiProblems("AcrosstheCape any-angle", "sc1/AcrosstheCape.map",
+                                        "anyangle/AcrosstheCape.map.scen", true, perMap))
+            problems.push_back(p);
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "anytime_benchmark: " << e.what() << std::endl;
+        return 1;
+    }
+
+    std::ostringstream md;
+    md << "Produced by `" << commandLine(argc, argv) << "` at commit " << sourceState() << ".\n\n"
+       << "Time until each planner holds a valid path within 5 % of the best length known, " << runs
+       << " runs per planner and problem (run r: seed " << seed << " + r for every planner, planners interleaved "
+       << "run by run), budget " << budget << " s per run. BGO-RRT-Connect and RRTConnect + simplifyMax produce one "
+       << "path (time = solve, resp. solve + simplify); RRT* and BIT* run for the whole budget and every improvement "
+       << "is timed in OMPL's intermediate-solution callback. Best known = minimum of the feasible references and of "
+       << "every valid path any planner returned in this run. \"t5\" = time to within 5 %; the median over "
+       << "reaching runs ignores the misses, the median with misses as ∞ counts them (the fairer statistic: a "
+       << "planner that reaches 5 % in few runs cannot look fast). Ratios are planner / BGO-RRT-Connect (> 1: "
+       << "BGO-RRT-Connect faster). Lengths are relative to the best known.\n";
+
+    std::vector<std::string> verdicts;
+    for (const Problem &problem : problems)
+    {
+        const std::vector<Config> configs = configsFor(problem);
+        std::vector<std::vector<Run>> results(configs.size());
+        for (int r = 0; r < runs; ++r)
+        {
+            std::cerr << "\r" << problem.label << ": run " << r + 1 << "/" << runs << std::flush;
+            for (std::size_t c = 0; c < configs.size(); ++c)
+                results[c].push_back(runOnce(problem, configs[c], seed + std::uint32_t(r), budget));
+        }
+        std::cerr << std::endl;
+
+        double best = kInf;
+        std::string bestSource;
+        for (const Reference &ref : problem.references)
+            if (ref.feasible && ref.length < best)
+                best = ref.length, bestSource = "reference: " + ref.text;
+        double bestFound = kInf;
+        std::string bestFoundBy;
+        for (std::size_t c = 0; c < configs.size(); ++c)
+            for (const Run &run : results[c])
+                if (run.valid && run.finalLength < bestFound)
+                    bestFound = run.finalLength, bestFoundBy = configs[c].label;
+        if (bestFound < best)
+            bestSource = lengthText(("shortest path found in this run, by " + bestFoundBy + ":").c_str(), bestFound),
+            best = bestFound;
+
+        md << "\n### " << problem.label << "\n\nStart (" << problem.start.x() << ", " << problem.start.y()
+           << "), goal (" << problem.goal.x() << ", " << problem.goal.y() << "), planning radius " << problem.radius
+           << " m. BGO-RRT-Connect parameters from the scenario:";
+        for (const auto &[key, value] : problem.bgoDefaults)
+            md << " " << key << " " << value;
+        if (problem.bgoDefaults.empty())
+            md << " none (defaults)";
+        md << ".\n\n";
+        for (const Reference &ref : problem.references)
+            md << "- " << ref.text << "\n";
+        for (const Reference &ref : problem.references)
+            if (ref.lowerBound && bestFound < ref.length - 1e-6)
+                md << "- **WARNING: a path shorter than this lower bound was found; check the validity model**\n";
+        md << "- shortest valid path found in this run: " << fmt("%.3f", bestFound) << " m (" << bestFoundBy << ")\n"
+           << "- **best known: " << fmt("%.3f", best) << " m**, " << bestSource << "; 5 % limit "
+           << fmt("%.3f", kWithin * best) << " m\n\n"
+           << "| planner | runs | solved | invalid | within 5 % | median t5, reaching runs (ms) | median t5, misses = ∞ "
+              "(ms) | ratio (reaching) | ratio (misses = ∞) | median first solution (ms) | median first length / best "
+              "| median final length / best |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+        std::vector<Summary> summaries;
+        for (const auto &r : results)
+            summaries.push_back(summarize(r, best));
+        const Summary &bgo = summaries.front();
+        bool aheadReaching = true, aheadInf = true;
+        std::string behind;
+        for (std::size_t c = 0; c < configs.size(); ++c)
+        {
+            const Summary &s = summaries[c];
+            md << "| " << configs[c].label << " | " << s.runs << " | " << s.solved << " | " << s.invalid << " | "
+               << s.reached << "/" << s.runs << " (" << fmt("%.0f", 100. * s.reached / s.runs) << " %) | "
+               << fmt("%.1f", 1e3 * s.reachedMedian) << " | " << fmt("%.1f", 1e3 * s.missesInfMedian) << " | "
+               << (c ? ratio(s.reachedMedian, bgo.reachedMedian) : "1") << " | "
+               << (c ? ratio(s.missesInfMedian, bgo.missesInfMedian) : "1") << " | " << fmt("%.1f", 1e3 * s.firstTime)
+               << " | " << fmt("%.3f", s.firstRatio) << " | " << fmt("%.3f", s.finalRatio) << " |\n";
+            if (c == 0)
+                continue;
+            const bool reachingAhead = bgo.reached > 0 && (s.reached == 0 || bgo.reachedMedian < s.reachedMedian);
+            const bool infAhead = std::isfinite(bgo.missesInfMedian) && bgo.missesInfMedian < s.missesInfMedian;
+            aheadReaching = aheadReaching && reachingAhead;
+            aheadInf = aheadInf && infAhead;
+            if (!infAhead)
+                behind += (behind.empty() ? "" : ", ") + configs[c].label;
+        }
+        std::ostringstream verdict;
+        verdict << "- " << problem.label << ": misses = ∞: " << (aheadInf ? "**ahead of every OMPL planner**" : "not ahead")
+                << (behind.empty() ? "" : " (not ahead of: " + behind + ")")
+                << "; reaching runs only: " << (aheadReaching ? "ahead" : "not ahead") << "; BGO-RRT-Connect within 5 % in "
+                << bgo.reached << "/" << bgo.runs << " runs.\n";
+        verdicts.push_back(verdict.str());
+        std::cout << md.str().substr(md.str().rfind("\n### ")) << std::flush;
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    md << "\n### Is BGO-RRT-Connect ahead on time to 5 %?\n\n";
+    for (const auto &v : verdicts)
+        md << v;
+    md << "\nWall time " << fmt("%.0f", wall) << " s.\n";
+    std::cout << "\n" << md.str().substr(md.str().rfind("\n### Is")) << std::flush;
+    if (!outFile.empty())
+    {
+        std::ofstream out(outFile);
+        out << md.str();
+        if (!out)
+        {
+            std::cerr << "anytime_benchmark: cannot write " << outFile << std::endl;
+            return 1;
+        }
+    }
+    return 0;
+}
