@@ -31,6 +31,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -45,40 +46,20 @@
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Console.h>
 
+#include "AnytimeProblems.h"
 #include "bgonav/harness/BenchSetup.h"
-#include "bgonav/harness/PlanRunner.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
-#include "bgonav/world/OccupancyGrid.h"
-#include "bgonav/world/Scenario.h"
-#include "bgonav/world/VisibilityGraph.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace
 {
+    using anytime::Problem;
+    using anytime::Reference;
     constexpr double kInf = std::numeric_limits<double>::infinity();
     constexpr double kWithin = 1.05;
-
-    struct Reference
-    {
-        std::string text;
-        double length;
-        bool feasible;    ///< a valid path of this length exists (or exists up to < 1 mm): may be the best known
-        bool lowerBound;  ///< no valid path is shorter; a shorter path found would reveal a bug
-    };
-
-    struct Problem
-    {
-        std::string label;
-        bgonav::Scenario scenario;
-        std::shared_ptr<const bgonav::World> world;
-        double radius{0.};
-        Eigen::Vector3d start, goal;
-        bgonav::ParamMap bgoDefaults;  ///< the scenario's `planner:` block without its name
-        std::vector<Reference> references;
-    };
 
     enum class Kind
     {
@@ -93,7 +74,7 @@ namespace
         std::string planner;
         bgonav::ParamMap params;
         Kind kind;
-        bool scenarioDefaults;  ///< apply the scenario's planner block where the planner declares the key
+        bool scenarioDefaults; ///< apply the scenario's planner block where the planner declares the key
     };
 
     /** One run: every improvement as (seconds since solve() began, length); one point for one-shot planners. */
@@ -118,8 +99,8 @@ namespace
     Run runOnce(const Problem &problem, const Config &config, std::uint32_t seed, double budget)
     {
         bgonav::reseedOmpl(seed);
-        auto setup = bgonav::makeScenarioSetup(problem.scenario, problem.world, problem.radius, problem.start,
-                                               problem.goal);
+        auto setup =
+            bgonav::makeScenarioSetup(problem.scenario, problem.world, problem.radius, problem.start, problem.goal);
         const ob::SpaceInformationPtr &si = setup->getSpaceInformation();
         auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
         objective->setCostThreshold(objective->identityCost());
@@ -149,8 +130,14 @@ namespace
             return run;
         og::PathGeometric path = setup->getSolutionPath();
         if (config.kind == Kind::Simplified)
+        {
             // simplifyMax's loop; the budget only guards against a loop that would not end
+            const double before = elapsed();
             simplifier.simplify(path, ob::timedPlannerTerminationCondition(budget));
+            if (elapsed() - before >= budget)
+                std::cerr << "  warning: " << config.label << " seed " << seed << ": simplify stopped by the budget"
+                          << std::endl;
+        }
         const double seconds = elapsed();
         run.finalLength = path.length();
         run.valid = pathFree(*problem.world, path, problem.radius);
@@ -240,157 +227,17 @@ namespace
         return fmt("%.2f", planner / bgo);
     }
 
-    std::shared_ptr<const bgonav::World> worldOf(const bgonav::Scenario &s)
-    {
-        return std::make_shared<const bgonav::World>(s.makeWorld());
-    }
-
-    std::string lengthText(const char *what, double length)
-    {
-        char text[200];
-        std::snprintf(text, sizeof text, "%s %.3f m", what, length);
-        return text;
-    }
-
-    /** The visibility-graph references (world/VisibilityGraph.h). At the planning radius itself its segments may
-        touch the grown boxes, so it may pass a gap exactly 2 r wide, which no valid path can use (T2 has such gaps):
-        that length is shown, not used. At r + 1 mm such gaps close and the path keeps 1 mm to spare; it is used once
-        every segment passes World::isSegmentFree at r. The inscribed-octagon length is a lower bound (not a path). */
-    void addVisibilityReferences(Problem &p, bool withLowerBound)
-    {
-        constexpr double kSpare = 1e-3;
-        const auto t0 = std::chrono::steady_clock::now();
-        const bgonav::ReferencePath spare =
-            bgonav::shortestReferencePath2D(*p.world, p.start, p.goal, p.radius + kSpare);
-        bool valid = spare.points.size() >= 2;
-        for (std::size_t i = 1; valid && i < spare.points.size(); ++i)
-            valid = p.world->isSegmentFree({spare.points[i - 1].x(), spare.points[i - 1].y(), 0.},
-                                           {spare.points[i].x(), spare.points[i].y(), 0.}, p.radius);
-        p.references.push_back({lengthText(valid ? "visibility graph at r + 1 mm (a path with 1 mm to spare, every "
-                                                   "segment checked with World::isSegmentFree at r):"
-                                                 : "visibility graph at r + 1 mm, FAILED World::isSegmentFree (not used):",
-                                           spare.length),
-                                spare.length, valid, false});
-        const double touching = bgonav::shortestPathLength2D(*p.world, p.start, p.goal, p.radius);
-        p.references.push_back({lengthText("visibility graph at r, touching allowed (may use gaps exactly 2 r wide; "
-                                           "not used):",
-                                           touching),
-                                touching, false, false});
-        if (withLowerBound)
-        {
-            const double lower = bgonav::shortestPathLowerBound2D(*p.world, p.start, p.goal, p.radius);
-            p.references.push_back(
-                {lengthText("visibility graph, inscribed octagon (lower bound, not a path):", lower), lower, false, true});
-        }
-        std::cerr << p.label << ": visibility graphs in "
-                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s" << std::endl;
-    }
-
-    Problem thesisProblem(const std::string &file, const std::string &name)
-    {
-        Problem p;
-        const std::string path = std::string(BGONAV_SOURCE_DIR) + "/maps/" + file;
-        p.scenario = bgonav::loadScenario(path);
-        p.label = name + " (maps/" + file + ")";
-        p.world = worldOf(p.scenario);
-        p.radius = p.scenario.planningRadius();
-        p.start = p.scenario.start;
-        p.goal = p.scenario.goal;
-        p.bgoDefaults = bgonav::readPlannerSettings(path).params;
-        addVisibilityReferences(p, true);
-        return p;
-    }
-
-    struct ScenLine
-    {
-        int bucket{0}, sx{0}, sy{0}, gx{0}, gy{0};
-        double optimum{0.};
-    };
-
-    std::vector<ScenLine> largestBucket(const std::string &file, std::size_t count)
-    {
-        std::ifstream in(file);
-        if (!in)
-            throw std::runtime_error("cannot open " + file);
-        std::vector<ScenLine> lines;
-        for (std::string line; std::getline(in, line);)
-        {
-            std::istringstream fields(line);
-            ScenLine s;
-            std::string map;
-            int w = 0, h = 0;
-            if (fields >> s.bucket >> map >> w >> h >> s.sx >> s.sy >> s.gx >> s.gy >> s.optimum)
-                lines.push_back(s);
-        }
-        if (lines.empty())
-            throw std::runtime_error("no problems in " + file);
-        const int top = std::max_element(lines.begin(), lines.end(), [](auto &a, auto &b) { return a.bucket < b.bucket; })
-                            ->bucket;
-        std::vector<ScenLine> picked;
-        for (const auto &s : lines)
-            if (s.bucket == top && picked.size() < count)
-                picked.push_back(s);
-        return picked;
-    }
-
-    /** Moving AI problems of the largest bucket, planning radius 1 mm (see public_maps_benchmark). */
-    std::vector<Problem> movingAiProblems(const std::string &label, const std::string &mapFile,
-                                          const std::string &scenFile, bool anyAngle, std::size_t count)
-    {
-        const std::string dir = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/";
-        const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(dir + mapFile, 1.0);
-        bgonav::Scenario scenario;
-        scenario.file = "movingai/" + mapFile;
-        scenario.dimension = 2;
-        scenario.bounds = grid.bounds();
-        scenario.boxes = bgonav::mergeOccupiedCells(grid);
-        scenario.uavRadius = 0.;
-        scenario.inflation = 0.;
-        scenario.grid = grid;
-        auto world = worldOf(scenario);
-        std::vector<Problem> problems;
-        for (const ScenLine &s : largestBucket(dir + scenFile, count))
-        {
-            Problem p;
-            std::ostringstream name;
-            name << label << " bucket " << s.bucket << " (" << s.sx << "," << s.sy << ")->(" << s.gx << "," << s.gy
-                 << "), " << grid.width << "x" << grid.height << ", " << scenario.boxes.size() << " boxes";
-            p.label = name.str();
-            p.scenario = scenario;
-            p.world = world;
-            p.radius = 1e-3;
-            if (anyAngle)
-            {
-                // GPPC any-angle problems join cell corners: corner (x, y) of Moving AI is (x, H - y) here.
-                p.start = {double(s.sx), double(grid.height - s.sy), 0.};
-                p.goal = {double(s.gx), double(grid.height - s.gy), 0.};
-                p.references.push_back(
-                    {lengthText("GPPC any-angle optimum (corner to corner; that model lets paths touch blocked cells, "
-                                "the 1 mm radius here forbids it, which adds well under 1 mm per corner):",
-                                s.optimum),
-                     s.optimum, true, true});
-                problems.push_back(p);
-                continue;
-            }
-            const Eigen::Vector2d a = bgonav::movingAiCellCenter(grid, s.sx, s.sy);
-            const Eigen::Vector2d b = bgonav::movingAiCellCenter(grid, s.gx, s.gy);
-            p.start = {a.x(), a.y(), 0.};
-            p.goal = {b.x(), b.y(), 0.};
-            addVisibilityReferences(p, false);
-            p.references.push_back(
-                {lengthText("octile optimum (8-connected cell centres; upper bound):", s.optimum), s.optimum, true, false});
-            problems.push_back(p);
-        }
-        return problems;
-    }
-
     std::vector<Config> configsFor(const Problem &problem)
     {
-        std::vector<Config> configs{{"BGO-RRT-Connect (first solution)", "bgo-rrt-connect", {}, Kind::FirstSolution, true}};
+        std::vector<Config> configs{
+            {"BGO-RRT-Connect (first solution)", "bgo-rrt-connect", {}, Kind::FirstSolution, true}};
         const auto range = problem.bgoDefaults.find("range");
         if (range != problem.bgoDefaults.end())
-            configs.push_back({"RRTConnect (range " + range->second + ") + simplifyMax", "rrt-connect",
-                               {{"range", range->second}}, Kind::Simplified, false});
+            configs.push_back({"RRTConnect (range " + range->second + ") + simplifyMax",
+                               "rrt-connect",
+                               {{"range", range->second}},
+                               Kind::Simplified,
+                               false});
         configs.push_back({"RRTConnect (auto range) + simplifyMax", "rrt-connect", {}, Kind::Simplified, false});
         configs.push_back({"RRT* (OMPL defaults)", "rrt-star", {}, Kind::Anytime, false});
         configs.push_back({"BIT* (OMPL defaults)", "bit-star", {}, Kind::Anytime, false});
@@ -429,8 +276,22 @@ namespace
             return "an unknown commit (no git)";
         const std::string dirty = shell(git + "status --porcelain -- world ompl_plugins harness/src harness/include "
                                               "benchmarks/anytime_benchmark.cpp 2>/dev/null");
-        return head + (dirty.empty() ? " (world/, ompl_plugins/, harness/ and this program unmodified)"
-                                     : " (with uncommitted changes in world/, ompl_plugins/, harness/ or this program)");
+        return head + (dirty.empty()
+                           ? " (world/, ompl_plugins/, harness/ and this program unmodified)"
+                           : " (with uncommitted changes in world/, ompl_plugins/, harness/ or this program)");
+    }
+
+    std::string loadAverage()
+    {
+        std::ifstream in("/proc/loadavg");
+        std::string one, five, fifteen;
+        in >> one >> five >> fifteen;
+        return in ? one + " " + five + " " + fifteen : "unknown";
+    }
+
+    double cpuSeconds()
+    {
+        return double(std::clock()) / CLOCKS_PER_SEC;
     }
 
     int usage(const std::string &error)
@@ -439,7 +300,7 @@ namespace
                   << "\nusage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--out FILE.md]\n";
         return 2;
     }
-}  // namespace
+} // namespace
 
 int main(int argc, char **argv)
 {
@@ -478,18 +339,19 @@ int main(int argc, char **argv)
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const auto wall0 = std::chrono::steady_clock::now();
+    const std::string loadBefore = loadAverage();
 
     std::vector<Problem> problems;
     try
     {
-        problems.push_back(thesisProblem("t1_narrow_corridor.yaml", "T1"));
-        problems.push_back(thesisProblem("t2_complex_obstacles.yaml", "T2"));
-        problems.push_back(thesisProblem("t3_bidirectional.yaml", "T3"));
+        problems.push_back(anytime::thesisProblem("t1_narrow_corridor.yaml", "T1"));
+        problems.push_back(anytime::thesisProblem("t2_complex_obstacles.yaml", "T2"));
+        problems.push_back(anytime::thesisProblem("t3_bidirectional.yaml", "T3"));
         const std::size_t perMap = quick ? 1 : 2;
-        for (auto &p : movingAiProblems("den312d", "dao/den312d.map", "dao/den312d.map.scen", false, perMap))
+        for (auto &p : anytime::movingAiProblems("den312d", "dao/den312d.map", "dao/den312d.map.scen", false, perMap))
             problems.push_back(p);
-        for (auto &p : movingAiProblems("AcrosstheCape any-angle", "sc1/AcrosstheCape.map",
-                                        "anyangle/AcrosstheCape.map.scen", true, perMap))
+        for (auto &p : anytime::movingAiProblems("AcrosstheCape any-angle", "sc1/AcrosstheCape.map",
+                                                 "anyangle/AcrosstheCape.map.scen", true, perMap))
             problems.push_back(p);
     }
     catch (const std::exception &e)
@@ -535,7 +397,8 @@ int main(int argc, char **argv)
                 if (run.valid && run.finalLength < bestFound)
                     bestFound = run.finalLength, bestFoundBy = configs[c].label;
         if (bestFound < best)
-            bestSource = lengthText(("shortest path found in this run, by " + bestFoundBy + ":").c_str(), bestFound),
+            bestSource =
+                anytime::lengthText(("shortest path found in this run, by " + bestFoundBy + ":").c_str(), bestFound),
             best = bestFound;
 
         md << "\n### " << problem.label << "\n\nStart (" << problem.start.x() << ", " << problem.start.y()
@@ -554,9 +417,10 @@ int main(int argc, char **argv)
         md << "- shortest valid path found in this run: " << fmt("%.3f", bestFound) << " m (" << bestFoundBy << ")\n"
            << "- **best known: " << fmt("%.3f", best) << " m**, " << bestSource << "; 5 % limit "
            << fmt("%.3f", kWithin * best) << " m\n\n"
-           << "| planner | runs | solved | invalid | within 5 % | median t5, reaching runs (ms) | median t5, misses = ∞ "
-              "(ms) | ratio (reaching) | ratio (misses = ∞) | median first solution (ms) | median first length / best "
-              "| median final length / best |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+           << "| planner | runs | solved | invalid | within 5 % | median t5, reaching runs (ms) "
+              "| median t5, misses = ∞ (ms) | ratio (reaching) | ratio (misses = ∞) | median first solution (ms) "
+              "| median first length / best | median final length / best |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
         std::vector<Summary> summaries;
         for (const auto &r : results)
             summaries.push_back(summarize(r, best));
@@ -582,10 +446,11 @@ int main(int argc, char **argv)
                 behind += (behind.empty() ? "" : ", ") + configs[c].label;
         }
         std::ostringstream verdict;
-        verdict << "- " << problem.label << ": misses = ∞: " << (aheadInf ? "**ahead of every OMPL planner**" : "not ahead")
+        verdict << "- " << problem.label
+                << ": misses = ∞: " << (aheadInf ? "**ahead of every OMPL planner**" : "not ahead")
                 << (behind.empty() ? "" : " (not ahead of: " + behind + ")")
-                << "; reaching runs only: " << (aheadReaching ? "ahead" : "not ahead") << "; BGO-RRT-Connect within 5 % in "
-                << bgo.reached << "/" << bgo.runs << " runs.\n";
+                << "; reaching runs only: " << (aheadReaching ? "ahead" : "not ahead")
+                << "; BGO-RRT-Connect within 5 % in " << bgo.reached << "/" << bgo.runs << " runs.\n";
         verdicts.push_back(verdict.str());
         std::cout << md.str().substr(md.str().rfind("\n### ")) << std::flush;
     }
@@ -593,7 +458,9 @@ int main(int argc, char **argv)
     md << "\n### Is BGO-RRT-Connect ahead on time to 5 %?\n\n";
     for (const auto &v : verdicts)
         md << v;
-    md << "\nWall time " << fmt("%.0f", wall) << " s.\n";
+    md << "\nWall time " << fmt("%.0f", wall) << " s, CPU time of the process " << fmt("%.0f", cpuSeconds())
+       << " s (single-threaded; the difference is other load on the machine; load average before: " << loadBefore
+       << ", after: " << loadAverage() << ").\n";
     std::cout << "\n" << md.str().substr(md.str().rfind("\n### Is")) << std::flush;
     if (!outFile.empty())
     {

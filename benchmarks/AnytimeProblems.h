@@ -1,0 +1,187 @@
+// The problems of anytime_benchmark and their reference lengths: thesis maps T1-T3 and Moving AI problems of the
+// largest bucket. Best-known lengths are built from these references and from the paths found (anytime_benchmark.cpp).
+#pragma once
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "bgonav/harness/PlanRunner.h"
+#include "bgonav/world/OccupancyGrid.h"
+#include "bgonav/world/Scenario.h"
+#include "bgonav/world/VisibilityGraph.h"
+
+namespace anytime
+{
+    struct Reference
+    {
+        std::string text;
+        double length;
+        bool feasible;   ///< a valid path of this length exists (or exists up to < 1 mm): may be the best known
+        bool lowerBound; ///< no valid path is shorter; a shorter path found would reveal a bug
+    };
+
+    struct Problem
+    {
+        std::string label;
+        bgonav::Scenario scenario;
+        std::shared_ptr<const bgonav::World> world;
+        double radius{0.};
+        Eigen::Vector3d start, goal;
+        bgonav::ParamMap bgoDefaults; ///< the scenario's `planner:` block without its name
+        std::vector<Reference> references;
+    };
+
+    inline std::shared_ptr<const bgonav::World> worldOf(const bgonav::Scenario &s)
+    {
+        return std::make_shared<const bgonav::World>(s.makeWorld());
+    }
+
+    inline std::string lengthText(const char *what, double length)
+    {
+        char text[200];
+        std::snprintf(text, sizeof text, "%s %.3f m", what, length);
+        return text;
+    }
+
+    /** The visibility-graph references (world/VisibilityGraph.h). At the planning radius itself its segments may
+        touch the grown boxes, so it may pass a gap exactly 2 r wide, which no valid path can use (T2 has such gaps):
+        that length is shown, not used. At r + 1 mm such gaps close and the path keeps 1 mm to spare; it is used once
+        every segment passes World::isSegmentFree at r. The inscribed-octagon length is a lower bound (not a path). */
+    inline void addVisibilityReferences(Problem &p, bool withLowerBound)
+    {
+        constexpr double kSpare = 1e-3;
+        const auto t0 = std::chrono::steady_clock::now();
+        const bgonav::ReferencePath spare =
+            bgonav::shortestReferencePath2D(*p.world, p.start, p.goal, p.radius + kSpare);
+        bool valid = spare.points.size() >= 2;
+        for (std::size_t i = 1; valid && i < spare.points.size(); ++i)
+            valid = p.world->isSegmentFree({spare.points[i - 1].x(), spare.points[i - 1].y(), 0.},
+                                           {spare.points[i].x(), spare.points[i].y(), 0.}, p.radius);
+        p.references.push_back(
+            {lengthText(valid ? "visibility graph at r + 1 mm (a path with 1 mm to spare, every "
+                                "segment checked with World::isSegmentFree at r):"
+                              : "visibility graph at r + 1 mm, FAILED World::isSegmentFree (not used):",
+                        spare.length),
+             spare.length, valid, false});
+        const double touching = bgonav::shortestPathLength2D(*p.world, p.start, p.goal, p.radius);
+        p.references.push_back({lengthText("visibility graph at r, touching allowed (may use gaps exactly 2 r wide; "
+                                           "not used):",
+                                           touching),
+                                touching, false, false});
+        if (withLowerBound)
+        {
+            const double lower = bgonav::shortestPathLowerBound2D(*p.world, p.start, p.goal, p.radius);
+            p.references.push_back({lengthText("visibility graph, inscribed octagon (lower bound, not a path):", lower),
+                                    lower, false, true});
+        }
+        std::cerr << p.label << ": visibility graphs in "
+                  << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s" << std::endl;
+    }
+
+    inline Problem thesisProblem(const std::string &file, const std::string &name)
+    {
+        Problem p;
+        const std::string path = std::string(BGONAV_SOURCE_DIR) + "/maps/" + file;
+        p.scenario = bgonav::loadScenario(path);
+        p.label = name + " (maps/" + file + ")";
+        p.world = worldOf(p.scenario);
+        p.radius = p.scenario.planningRadius();
+        p.start = p.scenario.start;
+        p.goal = p.scenario.goal;
+        p.bgoDefaults = bgonav::readPlannerSettings(path).params;
+        addVisibilityReferences(p, true);
+        return p;
+    }
+
+    struct ScenLine
+    {
+        int bucket{0}, sx{0}, sy{0}, gx{0}, gy{0};
+        double optimum{0.};
+    };
+
+    inline std::vector<ScenLine> largestBucket(const std::string &file, std::size_t count)
+    {
+        std::ifstream in(file);
+        if (!in)
+            throw std::runtime_error("cannot open " + file);
+        std::vector<ScenLine> lines;
+        for (std::string line; std::getline(in, line);)
+        {
+            std::istringstream fields(line);
+            ScenLine s;
+            std::string map;
+            int w = 0, h = 0;
+            if (fields >> s.bucket >> map >> w >> h >> s.sx >> s.sy >> s.gx >> s.gy >> s.optimum)
+                lines.push_back(s);
+        }
+        if (lines.empty())
+            throw std::runtime_error("no problems in " + file);
+        const int top =
+            std::max_element(lines.begin(), lines.end(), [](auto &a, auto &b) { return a.bucket < b.bucket; })->bucket;
+        std::vector<ScenLine> picked;
+        for (const auto &s : lines)
+            if (s.bucket == top && picked.size() < count)
+                picked.push_back(s);
+        return picked;
+    }
+
+    /** Moving AI problems of the largest bucket, planning radius 1 mm (see public_maps_benchmark). */
+    inline std::vector<Problem> movingAiProblems(const std::string &label, const std::string &mapFile,
+                                                 const std::string &scenFile, bool anyAngle, std::size_t count)
+    {
+        const std::string dir = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/";
+        const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(dir + mapFile, 1.0);
+        bgonav::Scenario scenario;
+        scenario.file = "movingai/" + mapFile;
+        scenario.dimension = 2;
+        scenario.bounds = grid.bounds();
+        scenario.boxes = bgonav::mergeOccupiedCells(grid);
+        scenario.uavRadius = 0.;
+        scenario.inflation = 0.;
+        scenario.grid = grid;
+        auto world = worldOf(scenario);
+        std::vector<Problem> problems;
+        for (const ScenLine &s : largestBucket(dir + scenFile, count))
+        {
+            Problem p;
+            std::ostringstream name;
+            name << label << " bucket " << s.bucket << " (" << s.sx << "," << s.sy << ")->(" << s.gx << "," << s.gy
+                 << "), " << grid.width << "x" << grid.height << ", " << scenario.boxes.size() << " boxes";
+            p.label = name.str();
+            p.scenario = scenario;
+            p.world = world;
+            p.radius = 1e-3;
+            if (anyAngle)
+            {
+                // GPPC any-angle problems join cell corners: corner (x, y) of Moving AI is (x, H - y) here.
+                p.start = {double(s.sx), double(grid.height - s.sy), 0.};
+                p.goal = {double(s.gx), double(grid.height - s.gy), 0.};
+                p.references.push_back(
+                    {lengthText("GPPC any-angle optimum (corner to corner; that model lets paths touch blocked cells, "
+                                "the 1 mm radius here forbids it, which adds well under 1 mm per corner):",
+                                s.optimum),
+                     s.optimum, true, true});
+                problems.push_back(p);
+                continue;
+            }
+            const Eigen::Vector2d a = bgonav::movingAiCellCenter(grid, s.sx, s.sy);
+            const Eigen::Vector2d b = bgonav::movingAiCellCenter(grid, s.gx, s.gy);
+            p.start = {a.x(), a.y(), 0.};
+            p.goal = {b.x(), b.y(), 0.};
+            addVisibilityReferences(p, false);
+            p.references.push_back({lengthText("octile optimum (8-connected cell centres; upper bound):", s.optimum),
+                                    s.optimum, true, false});
+            problems.push_back(p);
+        }
+        return problems;
+    }
+} // namespace anytime
