@@ -26,12 +26,13 @@
 // use the whole budget); the one-shot planners get the budget as their time limit.
 //
 // usage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--out FILE.md]
+//   defaults: 50 runs, budget 5 s, seed 1, two problems per Moving AI map. --quick: at most 5 runs and 1 s, one
+//   problem per Moving AI map. --out writes the markdown fragment (docs/anytime.md; `bgonav reproduce` includes it).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -47,6 +48,7 @@
 #include <ompl/util/Console.h>
 
 #include "AnytimeProblems.h"
+#include "BenchmarkProvenance.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -244,56 +246,6 @@ namespace
         return configs;
     }
 
-    std::string commandLine(int argc, char **argv)
-    {
-        std::string text = "anytime_benchmark";
-        for (int i = 1; i < argc; ++i)
-            text += std::string(" ") + argv[i];
-        return text;
-    }
-
-    std::string shell(const std::string &command)
-    {
-        FILE *pipe = ::popen(command.c_str(), "r");
-        if (!pipe)
-            return "";
-        std::string out;
-        char buffer[256];
-        while (std::fgets(buffer, sizeof buffer, pipe))
-            out += buffer;
-        ::pclose(pipe);
-        while (!out.empty() && (out.back() == '\n' || out.back() == ' '))
-            out.pop_back();
-        return out;
-    }
-
-    /** HEAD of the source tree and whether the sources this program is built from differ from it. */
-    std::string sourceState()
-    {
-        const std::string git = std::string("git -C '") + BGONAV_SOURCE_DIR + "' ";
-        const std::string head = shell(git + "rev-parse --short=7 HEAD 2>/dev/null");
-        if (head.empty())
-            return "an unknown commit (no git)";
-        const std::string dirty = shell(git + "status --porcelain -- world ompl_plugins harness/src harness/include "
-                                              "benchmarks/anytime_benchmark.cpp 2>/dev/null");
-        return head + (dirty.empty()
-                           ? " (world/, ompl_plugins/, harness/ and this program unmodified)"
-                           : " (with uncommitted changes in world/, ompl_plugins/, harness/ or this program)");
-    }
-
-    std::string loadAverage()
-    {
-        std::ifstream in("/proc/loadavg");
-        std::string one, five, fifteen;
-        in >> one >> five >> fifteen;
-        return in ? one + " " + five + " " + fifteen : "unknown";
-    }
-
-    double cpuSeconds()
-    {
-        return double(std::clock()) / CLOCKS_PER_SEC;
-    }
-
     int usage(const std::string &error)
     {
         std::cerr << "anytime_benchmark: " << error
@@ -339,7 +291,7 @@ int main(int argc, char **argv)
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const auto wall0 = std::chrono::steady_clock::now();
-    const std::string loadBefore = loadAverage();
+    const std::string loadBefore = bgonav::benchmark::loadAverage();
 
     std::vector<Problem> problems;
     try
@@ -361,8 +313,7 @@ int main(int argc, char **argv)
     }
 
     std::ostringstream md;
-    md << "Produced by `" << commandLine(argc, argv) << "` at commit " << sourceState() << ".\n\n"
-       << "Time until each planner holds a valid path within 5 % of the best length known, " << runs
+    md << "Time until each planner holds a valid path within 5 % of the best length known, " << runs
        << " runs per planner and problem (run r: seed " << seed << " + r for every planner, planners interleaved "
        << "run by run), budget " << budget << " s per run. BGO-RRT-Connect and RRTConnect + simplifyMax produce one "
        << "path (time = solve, resp. solve + simplify); RRT* and BIT* run for the whole budget and every improvement "
@@ -425,6 +376,7 @@ int main(int argc, char **argv)
         for (const auto &r : results)
             summaries.push_back(summarize(r, best));
         const Summary &bgo = summaries.front();
+        // ahead = strictly lower median time to 5 %; with misses as ∞, two ∞ medians are no lead
         bool aheadReaching = true, aheadInf = true;
         std::string behind;
         for (std::size_t c = 0; c < configs.size(); ++c)
@@ -443,7 +395,10 @@ int main(int argc, char **argv)
             aheadReaching = aheadReaching && reachingAhead;
             aheadInf = aheadInf && infAhead;
             if (!infAhead)
-                behind += (behind.empty() ? "" : ", ") + configs[c].label;
+                behind += (behind.empty() ? "" : ", ") + configs[c].label +
+                          (std::isinf(s.missesInfMedian) && std::isinf(bgo.missesInfMedian)
+                               ? " (both ∞)"
+                               : " (ratio " + ratio(s.missesInfMedian, bgo.missesInfMedian) + ")");
         }
         std::ostringstream verdict;
         verdict << "- " << problem.label
@@ -458,14 +413,14 @@ int main(int argc, char **argv)
     md << "\n### Is BGO-RRT-Connect ahead on time to 5 %?\n\n";
     for (const auto &v : verdicts)
         md << v;
-    md << "\nWall time " << fmt("%.0f", wall) << " s, CPU time of the process " << fmt("%.0f", cpuSeconds())
-       << " s (single-threaded; the difference is other load on the machine; load average before: " << loadBefore
-       << ", after: " << loadAverage() << ").\n";
-    std::cout << "\n" << md.str().substr(md.str().rfind("\n### Is")) << std::flush;
+    const std::string provenance =
+        bgonav::benchmark::provenanceLine(bgonav::benchmark::commandLine(argc, argv), wall, loadBefore);
+    std::cout << "\n" << md.str().substr(md.str().rfind("\n### Is")) << "\n" << provenance << std::endl;
     if (!outFile.empty())
     {
         std::ofstream out(outFile);
-        out << md.str();
+        out << provenance << " The process is single-threaded: CPU below wall time is other load on the machine.\n\n"
+            << md.str();
         if (!out)
         {
             std::cerr << "anytime_benchmark: cannot write " << outFile << std::endl;
