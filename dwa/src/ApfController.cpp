@@ -76,7 +76,14 @@ namespace bgonav::dwa
         const Eigen::Vector2d f = force(position, tracker_.current(), movers);
         const double error = f.squaredNorm() > 0.0 ? wrapAngle(std::atan2(f.y(), f.x()) - state.heading) : 0.0;
         const double targetW = std::clamp(config_.apf_heading_gain * error, -config_.max_yaw_rate, config_.max_yaw_rate);
-        const double targetV = std::min(config_.max_speed, f.norm()) * std::max(0.0, std::cos(error));
+        double targetV = std::min(config_.max_speed, f.norm()) * std::max(0.0, std::cos(error));
+        // A potential field commands a direction, not a safe speed: cap the speed so that the UAV can still brake
+        // within its current clearance (static and moving), else its inertia carries it into what it turns from.
+        double clearance = staticClearance(statics_, position, config_.radius);
+        for (const PerceivedObstacle &m : movers)
+            clearance = std::min(clearance, moverClearance(position, config_.radius, m));
+        const double room = std::max(0.0, clearance - config_.collision_margin);
+        targetV = std::min(targetV, std::sqrt(2.0 * config_.effectiveBrakeDecel() * room));
 
         ControlOutput out;
         out.zone = danger.zone;

@@ -119,6 +119,8 @@ namespace bgonav::dwa
             c.heading_lookahead = 0.0;
             c.least_bad_fallback = false;
             c.mover_uncertainty = 0.0;
+            c.mover_prediction = MoverPrediction::ConstantVelocity;
+            c.safe_stop_movers = false;
             return c;
         }
         if (name == "apf")
@@ -141,7 +143,8 @@ namespace bgonav::dwa
             return;
         }
         if (name == "danger_ranges" || name == "replan_advance" || name == "goal_approach" || name == "safe_stop" ||
-            name == "evade_closing" || name == "turn_speed_cap" || name == "least_bad_fallback")
+            name == "evade_closing" || name == "turn_speed_cap" || name == "least_bad_fallback" ||
+            name == "safe_stop_movers")
         {
             checkValue("", name, Kind::Flag, value);
             bool &flag = name == "danger_ranges"    ? config.danger_ranges
@@ -150,6 +153,7 @@ namespace bgonav::dwa
                          : name == "safe_stop"      ? config.safe_stop
                          : name == "turn_speed_cap" ? config.turn_speed_cap
                          : name == "least_bad_fallback" ? config.least_bad_fallback
+                         : name == "safe_stop_movers" ? config.safe_stop_movers
                                                     : config.evade_closing;
             flag = value != 0.0;
             return;
@@ -205,6 +209,18 @@ namespace bgonav::dwa
                 throw InputError("", name, "expected start, path or line_of_sight, got '" + value + "'");
             return;
         }
+        if (name == "mover_prediction")
+        {
+            if (value == "constant_velocity")
+                config.mover_prediction = MoverPrediction::ConstantVelocity;
+            else if (value == "reversible")
+                config.mover_prediction = MoverPrediction::Reversible;
+            else if (value == "track")
+                config.mover_prediction = MoverPrediction::Track;
+            else
+                throw InputError("", name, "expected constant_velocity, reversible or track, got '" + value + "'");
+            return;
+        }
         if (name == "method")
         {
             if (value == "dwa")
@@ -234,7 +250,7 @@ namespace bgonav::dwa
         {
             if (name != "v_samples" && name != "w_samples" && name != "danger_ranges" && name != "replan_advance" &&
                 name != "goal_approach" && name != "safe_stop" && name != "evade_closing" &&
-                name != "turn_speed_cap" && name != "least_bad_fallback" &&
+                name != "turn_speed_cap" && name != "least_bad_fallback" && name != "safe_stop_movers" &&
                 fields().count(name) == 0)
                 throw InputError("", name, "unknown local planner parameter");
             throw InputError("", name, "expected a number, got '" + value + "'");
@@ -244,10 +260,10 @@ namespace bgonav::dwa
 
     std::vector<std::string> parameterNames()
     {
-        std::vector<std::string> names{"window", "normalization", "angular_change_reference", "method",
+        std::vector<std::string> names{"window", "normalization", "angular_change_reference", "mover_prediction", "method",
                                        "v_samples", "w_samples", "danger_ranges", "replan_advance",
                                        "goal_approach", "safe_stop", "evade_closing", "turn_speed_cap",
-                                       "least_bad_fallback"};
+                                       "least_bad_fallback", "safe_stop_movers"};
         for (const auto &[name, field] : fields())
             names.push_back(name);
         return names;

@@ -10,7 +10,7 @@
 namespace bgonav::dwa
 {
     DwaController::DwaController(const Config &config, const ClearanceSource &statics)
-      : LocalPlanner(config, statics), generator_(config_, statics), governor_(config_)
+      : LocalPlanner(config, statics), generator_(config_, statics), movers_(config_), governor_(config_)
     {
         // Cheap critics first; a zero weight leaves a critic out, as DWB skips scale 0.
         if (config_.velocity_weight > 0.0)
@@ -33,6 +33,12 @@ namespace bgonav::dwa
         scratch_.poses.reserve(static_cast<std::size_t>(generator_.steps()) + 1);
     }
 
+    int DwaController::remainingHold() const
+    {
+        const int perControl = std::max(1, static_cast<int>(std::lround(config_.dt / config_.sub_step)));
+        return std::max(0, previous_hold_ - perControl);
+    }
+
     std::string DwaController::name() const { return config_.preset.empty() ? "dwa" : config_.preset; }
 
     void DwaController::reset()
@@ -41,18 +47,18 @@ namespace bgonav::dwa
         in_extreme_ = false;
         has_previous_ = false;
         has_origin_ = false;
+        movers_.reset();
     }
 
-    std::size_t DwaController::sampleWindow(const UavState &state, const std::vector<PerceivedObstacle> &movers,
-                                            const VelocityWindow &window)
+    std::size_t DwaController::sampleWindow(const UavState &state, const VelocityWindow &window)
     {
         const int nv = window.vMax > window.vMin ? config_.v_samples : 1;
         const int nw = window.wMax > window.wMin ? config_.w_samples : 1;
         bool zeroSampled = window.wMin > 0.0 || window.wMax < 0.0;
         std::size_t candidates = 0;
-        auto evaluate = [&](double v, double w) {
+        auto evaluate = [&](double v, double w, int hold) {
             ++candidates;
-            if (!generator_.generate(state, v, w, movers, scratch_))
+            if (!generator_.rollout(state, v, w, hold, forecasts_, scratch_))
             {
                 // Rank: steps until the first predicted contact; a rollout that only fails the safe-stop
                 // test ranks above every contact within the horizon.
@@ -67,6 +73,7 @@ namespace bgonav::dwa
             }
             sample_v_.push_back(v);
             sample_w_.push_back(w);
+            sample_hold_.push_back(hold);
             for (std::size_t c = 0; c < critics_.size(); ++c)
                 raw_[c].push_back(critics_[c]->scoreTrajectory(scratch_));
         };
@@ -77,16 +84,16 @@ namespace bgonav::dwa
             {
                 const double w = sampleAt(window.wMin, window.wMax, nw, j);
                 zeroSampled = zeroSampled || w == 0.0;
-                evaluate(v, w);
+                evaluate(v, w, generator_.steps());
             }
             if (!zeroSampled)
-                evaluate(v, 0.0);  // flying straight is always a candidate when the window allows it
+                evaluate(v, 0.0, generator_.steps());  // flying straight is always a candidate when the window allows it
         }
         // The previous step's choice, if still inside the window: continuing a plan that was admissible keeps
         // the safe-stop condition recursively feasible even though the grid of samples moves with the state.
         if (has_previous_ && previous_v_ >= window.vMin && previous_v_ <= window.vMax && previous_w_ >= window.wMin &&
             previous_w_ <= window.wMax)
-            evaluate(previous_v_, previous_w_);
+            evaluate(previous_v_, previous_w_, remainingHold());
         return candidates;
     }
 
@@ -104,6 +111,8 @@ namespace bgonav::dwa
             has_origin_ = true;
         }
         tracker_.update(position);
+        movers_.update(movers);
+        movers_.forecast(movers, config_.sub_step, generator_.forecastCount(), forecasts_);
 
         const DangerAssessment danger = governor_.assess(state, movers);
         bool replanned = false;
@@ -174,16 +183,32 @@ namespace bgonav::dwa
             r.clear();
         sample_v_.clear();
         sample_w_.clear();
+        sample_hold_.clear();
         fallback_rank_ = -1;
-        std::size_t candidates = sampleWindow(state, movers, window);
+        std::size_t candidates = sampleWindow(state, window);
         bool evasive = evadeNow;
         if (sample_v_.empty() && !evadeNow && (danger.zone != DangerZone::Safe || config_.least_bad_fallback))
         {
             // Slowing down or stopping is itself predicted to end in a collision (a mover closing in), or the
             // speed caps left nothing admissible: search the whole reachable window instead, i.e. evade.
             window = reachable;
-            candidates += sampleWindow(state, movers, window);
+            candidates += sampleWindow(state, window);
             evasive = !sample_v_.empty();
+        }
+        if (sample_v_.empty() && has_previous_)
+        {
+            // Nothing fresh is admissible: the rest of the last plan, outside the window if need be (its target
+            // was reachable when chosen and the plan follows the limits since).
+            ++candidates;
+            if (generator_.rollout(state, previous_v_, previous_w_, remainingHold(), forecasts_, scratch_))
+            {
+                sample_v_.push_back(previous_v_);
+                sample_w_.push_back(previous_w_);
+                sample_hold_.push_back(remainingHold());
+                for (std::size_t c = 0; c < critics_.size(); ++c)
+                    raw_[c].push_back(critics_[c]->scoreTrajectory(scratch_));
+                evasive = true;
+            }
         }
 
         ControlOutput out;
@@ -209,7 +234,7 @@ namespace bgonav::dwa
             {
                 out.targetV = fallback_v_;
                 out.targetW = fallback_w_;
-                generator_.generate(state, out.targetV, out.targetW, movers, out.chosen);
+                generator_.rollout(state, out.targetV, out.targetW, forecasts_, out.chosen);
                 out.v = out.targetV < v0 ? std::max(out.targetV, v0 - config_.effectiveBrakeDecel() * config_.dt)
                                          : approach(v0, out.targetV, config_.max_accel * config_.dt);
                 out.w = approach(w0, out.targetW, config_.max_yaw_accel * config_.dt);
@@ -231,13 +256,16 @@ namespace bgonav::dwa
             if (total_[k] > total_[best])
                 best = k;
 
-        out.targetV = sample_v_[best];
-        out.targetW = sample_w_[best];
-        previous_v_ = out.targetV;
-        previous_w_ = out.targetW;
+        previous_v_ = sample_v_[best];
+        previous_w_ = sample_w_[best];
+        previous_hold_ = sample_hold_[best];
         out.score = total_[best];
-        generator_.generate(state, out.targetV, out.targetW, movers, out.chosen);
-        out.v = approach(v0, out.targetV, config_.max_accel * config_.dt);
+        generator_.rollout(state, previous_v_, previous_w_, previous_hold_, forecasts_, out.chosen);
+        // A plan whose hold phase is over is braking: the target is then standstill.
+        out.targetV = previous_hold_ > 0 ? previous_v_ : 0.0;
+        out.targetW = previous_hold_ > 0 ? previous_w_ : 0.0;
+        const double dv = (out.targetV < v0 ? config_.effectiveBrakeDecel() : config_.max_accel) * config_.dt;
+        out.v = approach(v0, out.targetV, previous_hold_ > 0 ? config_.max_accel * config_.dt : dv);
         out.w = approach(w0, out.targetW, config_.max_yaw_accel * config_.dt);
         if (out.stopped)
             out.v = std::max(0.0, v0 - config_.effectiveBrakeDecel() * config_.dt);

@@ -18,12 +18,32 @@ namespace bgonav::dwa
       , statics_(&statics)
       , steps_(std::max(1, static_cast<int>(std::ceil(config.horizon / config.sub_step - 1e-9))))
       , cap_(config.effectiveClearanceCap())
+      , forecast_count_(static_cast<std::size_t>(steps_) + 2 +
+                        static_cast<std::size_t>(std::ceil((config.max_speed / config.effectiveBrakeDecel() +
+                                                            config.max_yaw_rate / config.max_yaw_accel) /
+                                                           config.sub_step)))
+      , untracked_(config)
     {
     }
 
     bool TrajectoryGenerator::generate(const UavState &start, double targetV, double targetW,
                                        const std::vector<PerceivedObstacle> &movers, Trajectory &trajectory) const
     {
+        std::vector<MoverForecast> forecasts;
+        untracked_.forecast(movers, config_.sub_step, forecast_count_, forecasts);
+        return rollout(start, targetV, targetW, forecasts, trajectory);
+    }
+
+    bool TrajectoryGenerator::rollout(const UavState &start, double targetV, double targetW,
+                                      const std::vector<MoverForecast> &movers, Trajectory &trajectory) const
+    {
+        return rollout(start, targetV, targetW, steps_, movers, trajectory);
+    }
+
+    bool TrajectoryGenerator::rollout(const UavState &start, double targetV, double targetW, int holdSteps,
+                                      const std::vector<MoverForecast> &movers, Trajectory &trajectory) const
+    {
+        const int hold = std::clamp(holdSteps, 0, steps_);
         const double h = config_.sub_step;
         const double dv = config_.max_accel * h;
         const double dw = config_.max_yaw_accel * h;
@@ -34,7 +54,7 @@ namespace bgonav::dwa
         trajectory.v = targetV;
         trajectory.w = targetW;
         trajectory.timeStep = h;
-        trajectory.poses.resize(static_cast<std::size_t>(steps_) + 1);
+        trajectory.poses.resize(static_cast<std::size_t>(hold) + 1);
         Pose2D *poses = trajectory.poses.data();
 
         double x = start.x, y = start.y, theta = start.heading;
@@ -49,7 +69,7 @@ namespace bgonav::dwa
         double lastQuery = -1.0;
         double travelled = 0.0;
 
-        for (int k = 1; k <= steps_; ++k)
+        for (int k = 1; k <= hold; ++k)
         {
             v = approach(v, targetV, dv);
             w = approach(w, targetW, dw);
@@ -85,15 +105,14 @@ namespace bgonav::dwa
                 travelled = 0.0;
             }
 
-            const double t = k * h;
-            for (const PerceivedObstacle &m : movers)
+            for (const MoverForecast &m : movers)
             {
-                const double d = pointBoxDistance(x, y, m.centre.x() + m.velocity.x() * t,
-                                                  m.centre.y() + m.velocity.y() * t, m.halfSize.x(),
-                                                  m.halfSize.y()) -
+                const ForecastBox &box = m.boxes[std::min<std::size_t>(k, m.boxes.size() - 1)];
+                const double d = pointBoxDistance(x, y, box.centre.x(), box.centre.y(), box.halfSize.x(),
+                                                  box.halfSize.y()) -
                                  radius;
-                const double speed = m.velocity.norm();
-                if (d <= config_.collision_margin + speed * config_.mover_uncertainty * t)
+                // Between two instants both the UAV and the mover move half a step's travel at most.
+                if (d <= config_.collision_margin + halfStep + 0.5 * m.speed * h)
                 {
                     trajectory.poses.resize(static_cast<std::size_t>(k) + 1);
                     trajectory.minClearance = 0.0;
@@ -103,7 +122,44 @@ namespace bgonav::dwa
             }
         }
         trajectory.minClearance = minClearance;
-        return !config_.safe_stop || canStopFrom(x, y, theta, v, w);
+        if (!config_.safe_stop)
+            return true;
+        if (!canStopFrom(x, y, theta, v, w))
+            return false;
+        return !config_.safe_stop_movers || movers.empty() ||
+               canStopAmongMovers(x, y, theta, v, w, hold * h, movers);
+    }
+
+    bool TrajectoryGenerator::canStopAmongMovers(double x, double y, double theta, double v, double w, double t0,
+                                                 const std::vector<MoverForecast> &movers) const
+    {
+        const double h = config_.sub_step;
+        const double dv = config_.effectiveBrakeDecel() * h;
+        const double dw = config_.max_yaw_accel * h;
+        const double radius = config_.radius;
+        const double margin = config_.collision_margin;
+        std::size_t k = static_cast<std::size_t>(std::lround(t0 / h));
+        auto clear = [&](const ForecastBox &box, double slack) {
+            return pointBoxDistance(x, y, box.centre.x(), box.centre.y(), box.halfSize.x(), box.halfSize.y()) -
+                       radius >
+                   margin + slack;
+        };
+        while (v > 0.0)
+        {
+            v = std::max(0.0, v - dv);
+            w = approach(w, 0.0, dw);
+            x += v * std::cos(theta) * h;
+            y += v * std::sin(theta) * h;
+            theta += w * h;
+            ++k;
+            for (const MoverForecast &m : movers)
+                if (!clear(m.boxes[std::min(k, m.boxes.size() - 1)], 0.5 * (v + m.speed) * h))
+                    return false;
+        }
+        for (const MoverForecast &m : movers)
+            if (!clear(m.ever, 0.0))
+                return false;
+        return true;
     }
 
     bool TrajectoryGenerator::canStopFrom(double x, double y, double theta, double v, double w) const

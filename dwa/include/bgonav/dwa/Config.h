@@ -35,6 +35,22 @@ namespace bgonav::dwa
         LineOfSight
     };
 
+    /** \brief Where a moving obstacle may be at rollout time t, from its perceived centre c, half size h
+        and velocity u.
+        ConstantVelocity: the box at c + u t (classic DWA; exact for a mover that never turns).
+        Reversible: the mover keeps its line of motion and speed but may reverse at any instant, so it may be
+        anywhere on [c - u t, c + u t]: the box swept over that segment, bounded by the axis-aligned box of
+        centre c and half size h + |u| t (exact for axis-aligned motion, conservative otherwise). A mover that
+        goes back and forth along a track does reverse, and the constant-velocity prediction then tells the
+        UAV to pass exactly where it comes back.
+        Track: what MoverTracker learns of a back-and-forth mover's track (Reversible until something is learnt). */
+    enum class MoverPrediction
+    {
+        ConstantVelocity,
+        Reversible,
+        Track  ///< learnt from successive detections: see MoverTracker
+    };
+
     enum class Method
     {
         Dwa,  ///< sampling controller (DWA and EA-DWA presets)
@@ -102,6 +118,11 @@ namespace bgonav::dwa
             measured on 20 seeds, 0.6 cut T4 EA-DWA collisions 8 -> 3 but raised T6's 8 -> 10 (large fast
             movers then block the corridors), so it stays an option. */
         double mover_uncertainty{0.0};
+        MoverPrediction mover_prediction{MoverPrediction::Track};
+        /** \brief With safe_stop, also require the braking continuation to stay clear of the movers' forecast
+            and the standstill pose to lie outside every place a mover may ever reach (MoverForecast::ever): the
+            fallback "brake and wait" must itself be safe, or a slow UAV stops where a mover comes back. */
+        bool safe_stop_movers{true};
 
         // Dual danger ranges (thesis 4.3.2)
         bool danger_ranges{true};
@@ -148,7 +169,8 @@ namespace bgonav::dwa
     void setParameter(Config &config, const std::string &name, double value);
 
     /** \brief Sets an enum field by name: `window` (period|horizon), `normalization` (minmax|sum),
-        `angular_change_reference` (start|path|line_of_sight), `method` (dwa|apf). Numeric fields are also accepted as text. Throws InputError. */
+        `angular_change_reference` (start|path|line_of_sight), `mover_prediction`
+        (constant_velocity|reversible|track), `method` (dwa|apf). Numeric fields are also accepted as text. Throws InputError. */
     void setParameter(Config &config, const std::string &name, const std::string &value);
 
     /** \brief Sets several parameters (text values, as read from YAML) in any order, then validates the

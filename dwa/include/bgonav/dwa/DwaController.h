@@ -12,14 +12,15 @@ namespace bgonav::dwa
 {
     /** \brief DWA / EA-DWA. Each step: sub-goal switching; danger assessment (governor caps the window);
         window (period or horizon); v_samples x w_samples targets (+ an exact w = 0 when the window
-        crosses it, + the previous step's choice when still inside the window); rollouts that collide are discarded; each critic's raw scores are normalised over
+        crosses it, + the rest of the previous step's plan when its target is still inside the window); rollouts that collide are discarded; each critic's raw scores are normalised over
         the admissible set and the weighted sum is maximised (ties: the first sample in v-major order).
         When the governor's slowed or stopped window has no admissible candidate (a mover would hit the
         slowing UAV), the whole reachable window is searched instead (evasive). No admissible candidate at
         all: brake at brake_decel. Extreme zone with the mover closing in (evade_closing): evasive at once.
         Extreme zone otherwise: stop (brake) and, when replan_advance
         is on and the straight segment to the next key point keeps clearance > radius, re-target the
-        sub-goal to it (once per entry into the zone). */
+        sub-goal to it (once per entry into the zone). Movers are forecast once per step by a MoverTracker
+        (mover_prediction), which learns their tracks across steps. */
     class DwaController : public LocalPlanner
     {
     public:
@@ -34,10 +35,13 @@ namespace bgonav::dwa
     private:
         /** \brief Rolls out and scores the window's samples, appending the admissible ones; returns how
             many were sampled. */
-        std::size_t sampleWindow(const UavState &state, const std::vector<PerceivedObstacle> &movers,
-                                 const VelocityWindow &window);
+        std::size_t sampleWindow(const UavState &state, const VelocityWindow &window);
+        /** \brief Sub-steps of the last plan's hold phase left after one more control period. */
+        int remainingHold() const;
 
         TrajectoryGenerator generator_;
+        MoverTracker movers_;
+        std::vector<MoverForecast> forecasts_;  ///< this step's forecast of every perceived mover
         DangerGovernor governor_;
         std::vector<std::unique_ptr<TrajectoryCritic>> critics_;
         bool in_extreme_{false};
@@ -48,8 +52,14 @@ namespace bgonav::dwa
         int fallback_rank_{-1};
         double fallback_v_{0.0};
         double fallback_w_{0.0};
+        // The plan chosen last: its target and how many sub-steps of its hold phase remain. Continuing it keeps
+        // the safe-stop condition recursively feasible: a fresh rollout holds its target a full horizon before
+        // braking, the rest of the last plan brakes when that plan would have.
         double previous_v_{0.0};
         double previous_w_{0.0};
+        int previous_hold_{0};
+        int chosen_hold_{0};
+        std::vector<int> sample_hold_;
         // Scratch reused across steps (no allocation in the loop once sized).
         Trajectory scratch_;
         std::vector<double> sample_v_, sample_w_;

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "bgonav/dwa/Config.h"
+#include "bgonav/dwa/MoverTracker.h"
 #include "bgonav/dwa/Types.h"
 #include "bgonav/world/ClearanceSource.h"
 
@@ -32,17 +33,38 @@ namespace bgonav::dwa
         bool generate(const UavState &start, double targetV, double targetW,
                       const std::vector<PerceivedObstacle> &movers, Trajectory &trajectory) const;
 
+        /** \brief As generate(), against movers already forecast (MoverTracker::forecast with step sub_step and
+            at least forecastCount() instants): the controller's path, which forecasts once per control step. */
+        bool rollout(const UavState &start, double targetV, double targetW,
+                     const std::vector<MoverForecast> &movers, Trajectory &trajectory) const;
+
+        /** \brief As rollout(), but the target is held for only holdSteps sub-steps (0 .. steps()) before the
+            braking that the safe-stop test follows: the rest of a plan chosen earlier, whose hold phase has
+            partly elapsed. trajectory.poses then has holdSteps + 1 poses. */
+        bool rollout(const UavState &start, double targetV, double targetW, int holdSteps,
+                     const std::vector<MoverForecast> &movers, Trajectory &trajectory) const;
+
         int steps() const { return steps_; }
+
+        /** \brief Forecast instants needed: the horizon plus the longest braking that may follow it. */
+        std::size_t forecastCount() const { return forecast_count_; }
 
         /** \brief The safe-velocity condition (thesis V_s, v <= sqrt(2 D a_b), taken literally as "can
             still stop"): braking at brake_decel from (x, y, theta, v, w), yaw rate ramped to 0, reaches
             standstill without touching a static obstacle. */
         bool canStopFrom(double x, double y, double theta, double v, double w) const;
 
+        /** \brief With safe_stop_movers: the same braking, started at time t0, also stays clear of the movers'
+            forecast, and the standstill pose lies outside every place a mover may ever reach. */
+        bool canStopAmongMovers(double x, double y, double theta, double v, double w, double t0,
+                                const std::vector<MoverForecast> &movers) const;
+
     private:
         Config config_;
         const ClearanceSource *statics_;
         int steps_;
         double cap_;
+        std::size_t forecast_count_;
+        MoverTracker untracked_;  // forecasts for generate(), which has no history
     };
 }  // namespace bgonav::dwa

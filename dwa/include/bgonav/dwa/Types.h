@@ -27,6 +27,8 @@ namespace bgonav::dwa
         Eigen::Vector2d centre{Eigen::Vector2d::Zero()};
         Eigen::Vector2d halfSize{Eigen::Vector2d::Zero()};
         Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};
+        /** \brief The sensor's track id, stable across steps (-1: unknown); lets MoverTracker learn its track. */
+        int id{-1};
 
         Eigen::Vector2d centreAt(double t) const { return centre + velocity * t; }
     };

@@ -1,0 +1,179 @@
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "TestWorlds.h"
+#include "bgonav/dwa/Config.h"
+#include "bgonav/dwa/MoverTracker.h"
+#include "bgonav/dwa/TrajectoryGenerator.h"
+
+using namespace bgonav::dwa;
+using bgonav::dwa::test::BoxClearance;
+
+namespace
+{
+    bool contains(const ForecastBox &box, const Eigen::Vector2d &centre, const Eigen::Vector2d &half,
+                  double tolerance = 1e-9)
+    {
+        return ((centre - box.centre).cwiseAbs() + half - box.halfSize).maxCoeff() <= tolerance;
+    }
+
+    /** A box going back and forth between a and b at `speed`, starting at a + phase * (b - a) toward b. */
+    struct Shuttle
+    {
+        Eigen::Vector2d a, b;
+        double speed;
+        double phase;
+
+        Eigen::Vector2d at(double t) const
+        {
+            const double length = (b - a).norm();
+            double s = std::fmod(phase * length + speed * t, 2.0 * length);
+            if (s > length)
+                s = 2.0 * length - s;
+            return a + (b - a) * (s / length);
+        }
+    };
+
+    PerceivedObstacle sensed(const Shuttle &shuttle, double t, double dt, const Eigen::Vector2d &half)
+    {
+        PerceivedObstacle o;
+        o.id = 3;
+        o.centre = shuttle.at(t);
+        o.halfSize = half;
+        o.velocity = t >= dt ? (shuttle.at(t) - shuttle.at(t - dt)) / dt : Eigen::Vector2d::Zero();
+        return o;
+    }
+}  // namespace
+
+TEST(MoverTracker, ConstantVelocityPutsTheBoxWhereTheVelocityCarriesIt)
+{
+    Config c = makePreset("ea-dwa");
+    c.mover_prediction = MoverPrediction::ConstantVelocity;
+    MoverTracker tracker(c);
+    PerceivedObstacle m;
+    m.centre = {1.0, 2.0};
+    m.halfSize = {0.3, 0.3};
+    m.velocity = {0.5, 0.0};
+    const MoverForecast f = tracker.forecastOne(m, nullptr, 0.1, 31);
+    ASSERT_EQ(f.boxes.size(), 31u);
+    EXPECT_NEAR(f.boxes[20].centre.x(), 2.0, 1e-12);
+    EXPECT_NEAR(f.boxes[20].halfSize.x(), 0.3, 1e-12);
+}
+
+TEST(MoverTracker, ReversibleCoversBothDirectionsOfTheLine)
+{
+    Config c = makePreset("ea-dwa");
+    c.mover_prediction = MoverPrediction::Reversible;
+    MoverTracker tracker(c);
+    PerceivedObstacle m;
+    m.centre = {1.0, 2.0};
+    m.halfSize = {0.3, 0.3};
+    m.velocity = {0.5, 0.0};
+    const MoverForecast f = tracker.forecastOne(m, nullptr, 0.1, 31);
+    const Eigen::Vector2d half(0.3, 0.3);
+    EXPECT_TRUE(contains(f.boxes[20], {2.0, 2.0}, half));
+    EXPECT_TRUE(contains(f.boxes[20], {0.0, 2.0}, half));
+    EXPECT_FALSE(contains(f.boxes[20], {1.0, 2.5}, half));  // it keeps its line
+    EXPECT_TRUE(std::isinf(f.ever.halfSize.x()));
+    EXPECT_NEAR(f.ever.halfSize.y(), 0.3, 1e-12);
+}
+
+TEST(MoverTracker, LearnsBothEndsOfABackAndForthTrack)
+{
+    const Config c = makePreset("ea-dwa");
+    MoverTracker tracker(c);
+    const Shuttle shuttle{{1.0, 4.0}, {5.0, 4.0}, 0.5, 0.3};
+    const Eigen::Vector2d half(0.3, 0.3);
+    for (double t = 0.0; t < 20.0; t += c.dt)
+        tracker.update({sensed(shuttle, t, c.dt, half)});
+    const TrackKnowledge *k = tracker.knowledge(3);
+    ASSERT_NE(k, nullptr);
+    EXPECT_TRUE(k->lowIsEnd);
+    EXPECT_TRUE(k->highIsEnd);
+    EXPECT_NEAR(std::abs(k->axis.x()), 1.0, 1e-9);
+    const double low = std::min(k->low * k->axis.x(), k->high * k->axis.x());
+    const double high = std::max(k->low * k->axis.x(), k->high * k->axis.x());
+    EXPECT_NEAR(low, 1.0, 0.5 * c.dt + 1e-9);
+    EXPECT_NEAR(high, 5.0, 0.5 * c.dt + 1e-9);
+    // Both ends known: the forecast is narrow (the footprint plus the end-point resolution per turn).
+    const MoverForecast f = tracker.forecastOne(sensed(shuttle, 20.0, c.dt, half), k, 0.1, 100);
+    EXPECT_LT(f.boxes[99].halfSize.x(), 0.3 + 6.0 * 0.5 * c.dt);
+    EXPECT_TRUE(contains(f.ever, {1.0, 4.0}, half, 1e-6));
+    EXPECT_FALSE(std::isinf(f.ever.halfSize.x()));
+}
+
+TEST(MoverTracker, OffAxisMotionForgetsTheTrack)
+{
+    const Config c = makePreset("ea-dwa");
+    MoverTracker tracker(c);
+    PerceivedObstacle m;
+    m.id = 1;
+    m.halfSize = {0.3, 0.3};
+    m.velocity = {1.0, 0.0};
+    tracker.update({m});
+    m.centre = {0.1, 0.0};
+    m.velocity = {-1.0, 0.0};  // reversal: the high end is now known
+    tracker.update({m});
+    ASSERT_TRUE(tracker.knowledge(1)->highIsEnd);
+    m.velocity = {0.0, 1.0};
+    tracker.update({m});
+    EXPECT_FALSE(tracker.knowledge(1)->highIsEnd);
+    EXPECT_NEAR(tracker.knowledge(1)->axis.y(), 1.0, 1e-12);
+}
+
+// The property the controller relies on: for a mover that goes back and forth, the forecast made at any step
+// covers where the mover really is at every later instant of the forecast, whatever was learnt so far.
+TEST(MoverTracker, TrackForecastAlwaysCoversTheTrueFuture)
+{
+    Config c = makePreset("ea-dwa");
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> coordinate(0.0, 10.0), unit(0.0, 1.0), speed(0.2, 2.0);
+    const Eigen::Vector2d half(0.3, 0.5);
+    for (int trial = 0; trial < 40; ++trial)
+    {
+        Shuttle shuttle;
+        shuttle.a = {coordinate(rng), coordinate(rng)};
+        const bool horizontal = trial % 3 != 2;
+        shuttle.b = shuttle.a + (horizontal ? Eigen::Vector2d(1.0 + 4.0 * unit(rng), 0.0)
+                                            : Eigen::Vector2d(0.0, 1.0 + 4.0 * unit(rng)));
+        if (trial % 5 == 4)
+            shuttle.b = shuttle.a + Eigen::Vector2d(2.0 + unit(rng), 1.0 + unit(rng));  // diagonal
+        shuttle.speed = speed(rng);
+        shuttle.phase = unit(rng);
+        MoverTracker tracker(c);
+        for (int step = 0; step < 300; ++step)
+        {
+            const double t = step * c.dt;
+            const PerceivedObstacle seen = sensed(shuttle, t, c.dt, half);
+            tracker.update({seen});
+            if (step == 0)
+                continue;  // no velocity yet
+            const MoverForecast f = tracker.forecastOne(seen, tracker.knowledge(3), 0.1, 60);
+            for (std::size_t k = 0; k < f.boxes.size(); ++k)
+                ASSERT_TRUE(contains(f.boxes[k], shuttle.at(t + 0.1 * k), half, 1e-6))
+                    << "trial " << trial << " step " << step << " instant " << k;
+            ASSERT_TRUE(contains(f.ever, shuttle.at(t + 37.3), half, 1e-6)) << "trial " << trial;
+        }
+    }
+}
+
+TEST(TrajectoryGenerator, RefusesToComeToRestWhereAMoverWillPass)
+{
+    Config c = makePreset("ea-dwa");
+    c.mover_prediction = MoverPrediction::Reversible;
+    BoxClearance free;
+    TrajectoryGenerator gen(c, free);
+    PerceivedObstacle m;
+    m.centre = {2.0, 8.0};  // far up the y axis, coming down along x = 2
+    m.halfSize = {0.3, 0.3};
+    m.velocity = {0.0, -0.2};
+    Trajectory t;
+    // Stopping at x ~ 2 (on the mover's line) is refused; stopping well short of it is fine.
+    EXPECT_FALSE(gen.generate(UavState{1.2, 0, 0, 0.4, 0}, 0.4, 0.0, {m}, t));
+    EXPECT_TRUE(gen.generate(UavState{0.0, 0, 0, 0.0, 0}, 0.0, 0.0, {m}, t));
+    c.safe_stop_movers = false;
+    TrajectoryGenerator blind(c, free);
+    EXPECT_TRUE(blind.generate(UavState{1.2, 0, 0, 0.4, 0}, 0.4, 0.0, {m}, t));
+}
