@@ -41,7 +41,8 @@ namespace bgonav::dwa
         VelocityWindow limited = window;
         if (zone == DangerZone::Controllable)
         {
-            const double half = std::max(0.0, currentSpeed) / 2.0;
+            (void)currentSpeed;
+            const double half = 0.5 * config_.max_speed;
             limited.vMax = std::min(window.vMax, std::max(window.vMin, half));
         }
         else if (zone == DangerZone::Extreme)

@@ -45,6 +45,7 @@ namespace bgonav::dwa
     {
         LocalPlanner::reset();
         in_extreme_ = false;
+        stop_pending_ = false;
         has_previous_ = false;
         has_origin_ = false;
         movers_.reset();
@@ -120,14 +121,26 @@ namespace bgonav::dwa
         {
             // "Replan toward the next waypoint": once per entry into the zone, skip the current sub-goal
             // when the straight way to the next key point is statically free for the UAV's disc.
-            if (!in_extreme_ && config_.replan_advance && !tracker_.atLast() &&
-                segmentKeepsClearance(position, tracker_.next(), statics_, config_.radius + config_.collision_margin,
-                                      config_.keypoint_check_step))
-                replanned = tracker_.advance();
+            if (!in_extreme_)
+            {
+                stop_pending_ = true;
+                if (config_.replan_advance && !tracker_.atLast() &&
+                    segmentKeepsClearance(position, tracker_.next(), statics_,
+                                          config_.radius + config_.collision_margin, config_.keypoint_check_step))
+                    replanned = tracker_.advance();
+            }
             in_extreme_ = true;
         }
         else
+        {
             in_extreme_ = false;
+            stop_pending_ = false;
+        }
+        // Stopped once in this entry: go on at the controllable zone's speed toward the (re-targeted) sub-goal.
+        if (stop_pending_ && state.v <= 0.0)
+            stop_pending_ = false;
+        const DangerZone windowZone =
+            danger.zone == DangerZone::Extreme && !stop_pending_ ? DangerZone::Controllable : danger.zone;
 
         if (tracker_.goalReached(position))
         {
@@ -158,8 +171,8 @@ namespace bgonav::dwa
         const double w0 = std::clamp(state.w, -config_.max_yaw_rate, config_.max_yaw_rate);
         const VelocityWindow reachable = computeWindow(config_, v0, w0);
         // Stopping in front of a mover that keeps closing in only waits for the hit: evade instead.
-        const bool evadeNow = danger.zone == DangerZone::Extreme && danger.closing && config_.evade_closing;
-        VelocityWindow window = evadeNow ? reachable : governor_.limitWindow(reachable, danger.zone, v0);
+        const bool evadeNow = windowZone == DangerZone::Extreme && danger.closing && config_.evade_closing;
+        VelocityWindow window = evadeNow ? reachable : governor_.limitWindow(reachable, windowZone, v0);
         if (config_.goal_approach)
         {
             const double toGoal = (tracker_.keyPoints().back() - position).norm();
@@ -187,7 +200,7 @@ namespace bgonav::dwa
         fallback_rank_ = -1;
         std::size_t candidates = sampleWindow(state, window);
         bool evasive = evadeNow;
-        if (sample_v_.empty() && !evadeNow && (danger.zone != DangerZone::Safe || config_.least_bad_fallback))
+        if (sample_v_.empty() && !evadeNow && (windowZone != DangerZone::Safe || config_.least_bad_fallback))
         {
             // Slowing down or stopping is itself predicted to end in a collision (a mover closing in), or the
             // speed caps left nothing admissible: search the whole reachable window instead, i.e. evade.
@@ -214,7 +227,7 @@ namespace bgonav::dwa
         ControlOutput out;
         out.zone = danger.zone;
         out.nearestMoverDistance = danger.distance;
-        out.stopped = danger.zone == DangerZone::Extreme && !evasive;
+        out.stopped = windowZone == DangerZone::Extreme && !evasive;
         out.evasive = evasive;
         out.replanned = replanned;
         out.candidates = candidates;

@@ -81,7 +81,8 @@ TEST(Config, SetParameterChangesTheNamedField)
     for (const std::string &name : parameterNames())
     {
         Config probe = makePreset("ea-dwa");
-        if (name == "window" || name == "normalization" || name == "method" || name == "angular_change_reference")
+        if (name == "window" || name == "normalization" || name == "method" || name == "angular_change_reference" ||
+            name == "mover_prediction")
             continue;
         EXPECT_NO_THROW(setParameter(probe, name, name == "r1" ? 2.5 : 1.0)) << name;
     }

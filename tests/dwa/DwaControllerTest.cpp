@@ -38,6 +38,8 @@ TEST(DwaController, DiscardsRolloutsThatHitAMoverOnACollisionCourse)
 {
     Config c = makePreset("ea-dwa");
     setParameter(c, "danger_ranges", 0.0);  // only the rollout check protects
+    setParameter(c, "mover_prediction", "constant_velocity");
+    setParameter(c, "safe_stop_movers", 0.0);
     BoxClearance free;
     DwaController controller(c, free);
     controller.setKeyPoints({{0, 0}, {20, 0}});
@@ -73,22 +75,25 @@ TEST(DwaController, ControllableZoneCapsTheWindowAtHalfTheSpeed)
     BoxClearance free;
     DwaController controller(c, free);
     controller.setKeyPoints({{0, 0}, {20, 0}});
-    const UavState s{0, 0, 0, 1.0, 0.0};  // horizon window v in [0.4, 1.6]
+    const UavState s{0, 0, 0, 1.6, 0.0};  // horizon window v in [1.0, 2.0]
     // Mover abeam at surface distance 2.5 (between r2 = 2 and r1 = 3), moving away.
     const PerceivedObstacle mover{{0.0, 3.5}, {0.5, 0.5}, {0.0, 1.0}};
     const ControlOutput out = controller.step(s, {mover});
     EXPECT_EQ(out.zone, DangerZone::Controllable);
     EXPECT_NEAR(out.nearestMoverDistance, 2.5, 1e-12);
-    EXPECT_DOUBLE_EQ(out.window.vMax, 0.5);
-    EXPECT_DOUBLE_EQ(out.window.vMin, 0.4);
-    EXPECT_LE(out.targetV, 0.5 + 1e-12);
+    EXPECT_DOUBLE_EQ(out.window.vMax, 0.5 * c.max_speed);
+    EXPECT_DOUBLE_EQ(out.window.vMin, 1.0);
+    EXPECT_LE(out.targetV, 0.5 * c.max_speed + 1e-12);
     EXPECT_LT(out.v, s.v);
     expectCommandWithinLimits(c, s, out);
 }
 
 TEST(DwaController, ExtremeZoneStopsAndRetargetsTheNextKeyPoint)
 {
-    const Config c = makePreset("ea-dwa");
+    Config c = makePreset("ea-dwa");
+    // The governor's rule alone: a receding mover trusted to keep its course.
+    c.mover_prediction = MoverPrediction::ConstantVelocity;
+    c.safe_stop_movers = false;
     BoxClearance free;
     DwaController controller(c, free);
     controller.setKeyPoints({{0, 0}, {6, 0}, {6, 6}, {12, 6}});

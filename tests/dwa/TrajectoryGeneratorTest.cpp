@@ -83,7 +83,9 @@ TEST(TrajectoryGenerator, StaticCollisionWithinTheHorizonIsReported)
 
 TEST(TrajectoryGenerator, MoverOnACollisionCourseIsPredictedWithConstantVelocity)
 {
-    const Config c = makePreset("ea-dwa");
+    Config c = makePreset("ea-dwa");
+    c.mover_prediction = MoverPrediction::ConstantVelocity;
+    c.safe_stop_movers = false;
     BoxClearance free;
     TrajectoryGenerator gen(c, free);
     Trajectory t;
@@ -94,6 +96,10 @@ TEST(TrajectoryGenerator, MoverOnACollisionCourseIsPredictedWithConstantVelocity
     const PerceivedObstacle away{{6.0, 0.0}, {0.5, 0.5}, {2.0, 0.0}};
     EXPECT_TRUE(gen.generate(UavState{0, 0, 0, 1.0, 0}, 1.0, 0.0, {away}, t));
     EXPECT_NEAR(t.minClearance, std::min(3.0, 6.0 - 0.5 - 0.5), 1e-9);  // closest at t = 0 ... capped by r1
+    // A mover that may reverse (the ea-dwa default's view of an unlearnt track) is a threat either way.
+    c.mover_prediction = MoverPrediction::Reversible;
+    TrajectoryGenerator cautious(c, free);
+    EXPECT_FALSE(cautious.generate(UavState{0, 0, 0, 1.0, 0}, 1.0, 0.0, {away}, t));
 }
 
 TEST(TrajectoryGenerator, SkippedClearanceQueriesKeepTheCappedMinimumExact)

@@ -17,9 +17,10 @@ namespace bgonav::dwa
         When the governor's slowed or stopped window has no admissible candidate (a mover would hit the
         slowing UAV), the whole reachable window is searched instead (evasive). No admissible candidate at
         all: brake at brake_decel. Extreme zone with the mover closing in (evade_closing): evasive at once.
-        Extreme zone otherwise: stop (brake) and, when replan_advance
+        Extreme zone otherwise: stop (brake) once per entry into the zone and, when replan_advance
         is on and the straight segment to the next key point keeps clearance > radius, re-target the
-        sub-goal to it (once per entry into the zone). Movers are forecast once per step by a MoverTracker
+        sub-goal to it; once stopped, go on under the controllable zone's cap while still in the zone (a UAV
+        that stays stopped while a mover shuttles within r2 of it never arrives). Movers are forecast once per step by a MoverTracker
         (mover_prediction), which learns their tracks across steps. */
     class DwaController : public LocalPlanner
     {
@@ -45,6 +46,7 @@ namespace bgonav::dwa
         DangerGovernor governor_;
         std::vector<std::unique_ptr<TrajectoryCritic>> critics_;
         bool in_extreme_{false};
+        bool stop_pending_{false};  ///< entered the extreme zone and not yet stood still
         bool has_previous_{false};
         bool has_origin_{false};
         Eigen::Vector2d origin_{Eigen::Vector2d::Zero()};  ///< where the UAV was when it took its first key point
