@@ -90,8 +90,8 @@ namespace bgonav::dwa
             if (!zeroSampled)
                 evaluate(v, 0.0, generator_.steps());  // flying straight is always a candidate when the window allows it
         }
-        // The previous step's choice, if still inside the window: continuing a plan that was admissible keeps
-        // the safe-stop condition recursively feasible even though the grid of samples moves with the state.
+        // The rest of the last plan, if its target is still inside the window: continuing a plan that was
+        // admissible keeps the safe-stop condition recursively feasible although the sample grid moves.
         if (has_previous_ && previous_v_ >= window.vMin && previous_v_ <= window.vMax && previous_w_ >= window.wMin &&
             previous_w_ <= window.wMax)
             evaluate(previous_v_, previous_w_, remainingHold());

@@ -54,7 +54,7 @@ namespace bgonav::dwa
         trajectory.v = targetV;
         trajectory.w = targetW;
         trajectory.timeStep = h;
-        trajectory.poses.resize(static_cast<std::size_t>(hold) + 1);
+        trajectory.poses.resize(static_cast<std::size_t>(steps_) + 1);
         Pose2D *poses = trajectory.poses.data();
 
         double x = start.x, y = start.y, theta = start.heading;
@@ -69,10 +69,12 @@ namespace bgonav::dwa
         double lastQuery = -1.0;
         double travelled = 0.0;
 
-        for (int k = 1; k <= hold; ++k)
+        const double brakeStep = config_.effectiveBrakeDecel() * h;
+        for (int k = 1; k <= steps_; ++k)
         {
-            v = approach(v, targetV, dv);
-            w = approach(w, targetW, dw);
+            // Past its hold phase a plan brakes (yaw rate to 0), as the safe-stop test assumes.
+            v = k <= hold ? approach(v, targetV, dv) : std::max(0.0, v - brakeStep);
+            w = approach(w, k <= hold ? targetW : 0.0, dw);
             x += v * c * h;
             y += v * s * h;
             theta += w * h;
@@ -127,7 +129,7 @@ namespace bgonav::dwa
         if (!canStopFrom(x, y, theta, v, w))
             return false;
         return !config_.safe_stop_movers || movers.empty() ||
-               canStopAmongMovers(x, y, theta, v, w, hold * h, movers);
+               canStopAmongMovers(x, y, theta, v, w, steps_ * h, movers);
     }
 
     bool TrajectoryGenerator::canStopAmongMovers(double x, double y, double theta, double v, double w, double t0,

@@ -12,8 +12,11 @@ namespace bgonav::dwa
 {
     /** \brief DWA / EA-DWA. Each step: sub-goal switching; danger assessment (governor caps the window);
         window (period or horizon); v_samples x w_samples targets (+ an exact w = 0 when the window
-        crosses it, + the rest of the previous step's plan when its target is still inside the window); rollouts that collide are discarded; each critic's raw scores are normalised over
+        crosses it, + the rest of the last plan when its target is still inside the window); rollouts that collide are discarded; each critic's raw scores are normalised over
         the admissible set and the weighted sum is maximised (ties: the first sample in v-major order).
+        When nothing fresh is admissible, the rest of the last chosen plan (held until its own horizon, then
+        braking) is flown if it is still admissible: it was when chosen, so this keeps the safe-stop condition
+        recursively feasible.
         When the governor's slowed or stopped window has no admissible candidate (a mover would hit the
         slowing UAV), the whole reachable window is searched instead (evasive). No admissible candidate at
         all: brake at brake_decel. Extreme zone with the mover closing in (evade_closing): evasive at once.

@@ -39,8 +39,9 @@ namespace bgonav::dwa
                      const std::vector<MoverForecast> &movers, Trajectory &trajectory) const;
 
         /** \brief As rollout(), but the target is held for only holdSteps sub-steps (0 .. steps()) before the
-            braking that the safe-stop test follows: the rest of a plan chosen earlier, whose hold phase has
-            partly elapsed. trajectory.poses then has holdSteps + 1 poses. */
+            braking (yaw rate ramped to 0) that goes on through the rest of the horizon and then into the
+            safe-stop test: the rest of a plan chosen earlier, whose hold phase has partly elapsed. The poses
+            still cover the whole horizon, so critics score it like a fresh rollout. */
         bool rollout(const UavState &start, double targetV, double targetW, int holdSteps,
                      const std::vector<MoverForecast> &movers, Trajectory &trajectory) const;
 
