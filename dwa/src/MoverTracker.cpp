@@ -45,11 +45,16 @@ namespace bgonav::dwa
 
     void MoverTracker::update(const std::vector<PerceivedObstacle> &movers)
     {
+        ++updates_;
         for (const PerceivedObstacle &m : movers)
         {
             if (m.id < 0)
                 continue;
             TrackKnowledge &k = tracks_[m.id];
+            k.reacquired = k.lastSeen != 0 && k.lastSeen + 1 != updates_;
+            k.lastSeen = updates_;
+            if (k.reacquired)
+                k.direction = 0;  // its last direction before the gap proves nothing now
             const double speed = m.velocity.norm();
             auto startTrack = [&]() {
                 k = TrackKnowledge{};
@@ -58,6 +63,7 @@ namespace bgonav::dwa
                 k.low = k.high = m.centre.dot(k.axis);
                 k.direction = 1;
                 k.speed = speed;
+                k.lastSeen = updates_;
             };
             if (speed < kMovingSpeed)
             {
@@ -83,7 +89,7 @@ namespace bgonav::dwa
             }
             const double p = m.centre.dot(k.axis);
             const int direction = along > 0.0 ? 1 : -1;
-            if (k.direction != 0 && direction != k.direction)
+            if (k.direction != 0 && direction != k.direction && !k.reacquired)
             {
                 // It turned back at the extreme it was heading for; the sample nearest that end is the extreme.
                 if (k.direction > 0)
@@ -93,7 +99,8 @@ namespace bgonav::dwa
             }
             k.low = std::min(k.low, p);
             k.high = std::max(k.high, p);
-            k.direction = direction;
+            // After a gap the velocity's sign may be stale: the next change of direction proves no turn here.
+            k.direction = k.reacquired ? 0 : direction;
             k.speed = std::max(k.speed, speed);
         }
     }
@@ -205,6 +212,9 @@ namespace bgonav::dwa
     {
         out.resize(movers.size());
         for (std::size_t i = 0; i < movers.size(); ++i)
-            out[i] = forecastOne(movers[i], movers[i].id >= 0 ? knowledge(movers[i].id) : nullptr, step, count);
+        {
+            const TrackKnowledge *k = movers[i].id >= 0 ? knowledge(movers[i].id) : nullptr;
+            out[i] = forecastOne(movers[i], k != nullptr && !k->reacquired ? k : nullptr, step, count);
+        }
     }
 }  // namespace bgonav::dwa

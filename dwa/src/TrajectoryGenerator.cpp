@@ -51,8 +51,10 @@ namespace bgonav::dwa
         targetV = std::clamp(targetV, 0.0, config_.max_speed);
         targetW = std::clamp(targetW, -config_.max_yaw_rate, config_.max_yaw_rate);
 
-        trajectory.v = targetV;
-        trajectory.w = targetW;
+        // What the Velocity critic scores: the target, for the share of the horizon the plan holds it.
+        const double held = static_cast<double>(hold) / steps_;
+        trajectory.v = targetV * held;
+        trajectory.w = targetW * held;
         trajectory.timeStep = h;
         trajectory.poses.resize(static_cast<std::size_t>(steps_) + 1);
         Pose2D *poses = trajectory.poses.data();

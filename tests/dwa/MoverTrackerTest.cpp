@@ -179,3 +179,63 @@ TEST(TrajectoryGenerator, RefusesToComeToRestWhereAMoverWillPass)
     TrajectoryGenerator blind(c, free);
     EXPECT_TRUE(blind.generate(UavState{1.2, 0, 0, 0.4, 0}, 0.4, 0.0, {m}, t));
 }
+
+// Detections drop out (the mover leaves the sensor's range or view); the sensor's velocity is then a difference
+// over the gap. A change of direction across a gap says nothing about where the mover turned: no end may be
+// learnt from it, and the forecast must still cover the truth.
+TEST(MoverTracker, GapsInTheDetectionsTeachNoFalseEnds)
+{
+    Config c = makePreset("ea-dwa");
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const Eigen::Vector2d half(2.5, 2.5);
+    for (int trial = 0; trial < 30; ++trial)
+    {
+        const Shuttle shuttle{{27.5, 22.5}, {27.5, 12.5}, 2.0, unit(rng)};
+        MoverTracker tracker(c);
+        double lastTime = -1.0;
+        Eigen::Vector2d lastCentre = Eigen::Vector2d::Zero();
+        int seenInARow = 0;
+        for (int step = 0; step < 400; ++step)
+        {
+            const double t = step * c.dt;
+            // Out of range whenever the mover is above y = 18 in this trial's half of the runs, else randomly.
+            const bool hidden = trial % 2 == 0 ? shuttle.at(t).y() > 18.0 : unit(rng) < 0.3;
+            if (hidden)
+            {
+                tracker.update({});
+                seenInARow = 0;
+                continue;
+            }
+            PerceivedObstacle seen;
+            seen.id = 0;
+            seen.centre = shuttle.at(t);
+            seen.halfSize = half;
+            // As the harness's sensor: a difference to the last detection, unknown (zero) after 1 s without one.
+            if (lastTime >= 0.0 && t - lastTime <= 1.0 + 1e-9)
+                seen.velocity = (seen.centre - lastCentre) / (t - lastTime);
+            lastTime = t;
+            lastCentre = seen.centre;
+            tracker.update({seen});
+            ++seenInARow;
+            const TrackKnowledge *k = tracker.knowledge(0);
+            ASSERT_NE(k, nullptr);
+            if (k->hasAxis && (k->lowIsEnd || k->highIsEnd))
+            {
+                // A learnt end is a true end (within one period's travel).
+                const double a = k->axis.y();
+                if (k->lowIsEnd)
+                    EXPECT_TRUE(std::abs(k->low - (a > 0 ? 12.5 : -22.5)) <= 0.2 + 1e-9) << "trial " << trial << " step " << step << " low " << k->low << " axis " << a;
+                if (k->highIsEnd)
+                    EXPECT_TRUE(std::abs(k->high - (a > 0 ? 22.5 : -12.5)) <= 0.2 + 1e-9) << "trial " << trial << " step " << step << " high " << k->high << " axis " << a;
+            }
+            if (seenInARow < 3)
+                continue;  // velocity over a gap, then one period across a possible reversal
+            std::vector<MoverForecast> forecasts;
+            tracker.forecast({seen}, 0.1, 60, forecasts);
+            for (std::size_t i = 0; i < forecasts[0].boxes.size(); ++i)
+                ASSERT_TRUE(contains(forecasts[0].boxes[i], shuttle.at(t + 0.1 * i), half, 1e-6))
+                    << "trial " << trial << " step " << step << " instant " << i;
+        }
+    }
+}

@@ -50,6 +50,10 @@ namespace bgonav::dwa
         bool highIsEnd{false};  ///< seen to reverse at `high`
         int direction{0};       ///< sign of the last velocity along the axis (0: not yet moving)
         double speed{0.0};      ///< the largest speed observed (a reversal inside a period lowers the estimate)
+        std::size_t lastSeen{0};  ///< the update() in which it was last detected
+        /** \brief Detected now but not in the update before: it moved unobserved (out of range or view), so its
+            velocity is a difference over the gap and this update learns no end from a change of direction. */
+        bool reacquired{false};
     };
 
     /** \brief Learns the tracks of moving obstacles from successive detections (by PerceivedObstacle::id) and
@@ -64,7 +68,8 @@ namespace bgonav::dwa
           there). Before anything is learnt this is the Reversible model; once both ends are known it is
           deterministic up to the end-point resolution (speed * dt per turn). A mover that leaves its line (its
           velocity turns more than ~10 deg off the axis) loses what was learnt of it.
-        Detections without an id (id < 0) are forecast with the Reversible model for Track.
+        Detections without an id (id < 0), and a mover just re-detected after a gap in its detections, are
+        forecast with the Reversible model for Track.
 
         The forecast ignores the static obstacles (a mover is not stopped by them in the prediction). */
     class MoverTracker
@@ -85,10 +90,15 @@ namespace bgonav::dwa
 
         const TrackKnowledge *knowledge(int id) const;
 
-        void reset() { tracks_.clear(); }
+        void reset()
+        {
+            tracks_.clear();
+            updates_ = 0;
+        }
 
     private:
         Config config_;
+        std::size_t updates_{0};
         std::map<int, TrackKnowledge> tracks_;
     };
 }  // namespace bgonav::dwa

@@ -45,7 +45,7 @@ namespace bgonav::dwa
         poses[0] is the start pose; poses[k] is the pose at time k * timeStep. */
     struct Trajectory
     {
-        double v{0.0};  ///< sampled target forward speed
+        double v{0.0};  ///< sampled target forward speed (times the share of the horizon a continued plan holds it)
         double w{0.0};  ///< sampled target yaw rate
         double timeStep{0.0};
         std::vector<Pose2D> poses;
