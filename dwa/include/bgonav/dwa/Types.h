@@ -27,6 +27,8 @@ namespace bgonav::dwa
         Eigen::Vector2d centre{Eigen::Vector2d::Zero()};
         Eigen::Vector2d halfSize{Eigen::Vector2d::Zero()};
         Eigen::Vector2d velocity{Eigen::Vector2d::Zero()};
+        /** \brief The sensor's track id, stable across steps (-1: unknown); lets MoverTracker learn its track. */
+        int id{-1};
 
         Eigen::Vector2d centreAt(double t) const { return centre + velocity * t; }
     };
@@ -43,7 +45,7 @@ namespace bgonav::dwa
         poses[0] is the start pose; poses[k] is the pose at time k * timeStep. */
     struct Trajectory
     {
-        double v{0.0};  ///< sampled target forward speed
+        double v{0.0};  ///< sampled target forward speed (times the share of the horizon a continued plan holds it)
         double w{0.0};  ///< sampled target yaw rate
         double timeStep{0.0};
         std::vector<Pose2D> poses;
