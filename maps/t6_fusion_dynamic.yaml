@@ -41,6 +41,10 @@ local:
   r1: 5.0
   r2: 2.0
   reach_radius: 3.0
+  # A key point missed by less than this, once passed, is not circled back to: the tightest turn at v_max is
+  # v_max / w_max = 7.6 m in radius. Shared by dwa and ea-dwa (measured, seeds 1-10 of T5: dwa 2/10 -> 10/10,
+  # ea-dwa 10/10 either way, 169.7 m -> 139.2 m flown).
+  pass_radius: 10.0
   keypoint_safety: 2.0
 sensor:
   range: 20.0

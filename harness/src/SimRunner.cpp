@@ -25,6 +25,12 @@ namespace bgonav::harness
         // The controller sees the statics through the interpolated field, which can overstate the clearance
         // by up to about one cell: its collision margin must cover that.
         config_.collision_margin = std::max(config_.collision_margin, resolution);
+        // The map's edge is a wall for the controller (a UAV that overshoots a corner at speed would otherwise
+        // fly off the map), grown so that the UAV's centre can still reach the edge itself.
+        const Bounds &b = scenario_.scenario.bounds;
+        clearance_ = std::make_unique<BoundedClearance>(*field_, Eigen::Vector2d(b.min.x(), b.min.y()),
+                                                        Eigen::Vector2d(b.max.x(), b.max.y()),
+                                                        config_.radius + 2.0 * config_.collision_margin);
         if (request_.global != "none")
         {
             planner_ = std::make_unique<PlanRunner>(scenario_.scenario, world_);
@@ -74,12 +80,12 @@ namespace bgonav::harness
             options.safetyThreshold = config_.keypoint_safety;
             options.angleTolerance = config_.keypoint_angle_tolerance;
             options.checkStep = config_.keypoint_check_step;
-            keyPoints = dwa::extractKeyPoints(path, *field_, options);
+            keyPoints = dwa::extractKeyPoints(path, *clearance_, options);
         }
         else
             keyPoints = {goal};
 
-        std::unique_ptr<dwa::LocalPlanner> controller = dwa::makeLocalPlanner(config_, *field_);
+        std::unique_ptr<dwa::LocalPlanner> controller = dwa::makeLocalPlanner(config_, *clearance_);
         const Simulation simulation(scenario_, *world_);
         RunResult result = simulation.run(*controller, path, keyPoints, seed);
         result.globalComputeTime = globalTime;

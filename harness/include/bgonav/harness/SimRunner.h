@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "bgonav/world/BoundedClearance.h"
 #include "bgonav/dwa/Config.h"
 #include "bgonav/harness/Metrics.h"
 #include "bgonav/harness/PlanRunner.h"
@@ -53,6 +54,7 @@ namespace bgonav::harness
         dwa::Config config_;
         std::shared_ptr<const World> world_;
         std::unique_ptr<DistanceField2D> field_;
+        std::unique_ptr<BoundedClearance> clearance_;  ///< field_ with the map's edge as a wall: what the controller sees
         std::unique_ptr<PlanRunner> planner_;
         ParamMap plannerDefaults_;
     };
