@@ -5,10 +5,11 @@
 //   (b) as the number of obstacles grows in a 1000 m x 1000 m box world (10 ... 10000 boxes with sides of 2-6 m at
 //       random positions, fixed seed; planning radius 0.5 m; A* resolution 5 m, so its lattice stays the same and
 //       only the collision checks get dearer).
-// Every measurement runs in a forked child process, which resets its peak-RSS counter (/proc/self/clear_refs) after
-// building the planner: "peak RSS" is VmHWM minus VmRSS at the start of solve(), i.e. the memory the solve itself
-// added at its peak (whole pages, allocator slack included). Time is steady_clock around Planner::solve().
-// The growth exponent is the least-squares slope of log(median time) against log(cells) or log(boxes).
+// Every measurement runs in a forked child process. Memory, two ways: the C++ heap bytes live at the peak of solve()
+// above those live at its start (HeapCounter.h replaces the global operator new/delete; exact), and the peak RSS
+// counter reset after building the planner (/proc/self/clear_refs), VmHWM minus VmRSS at the start of solve()
+// (whole pages; near zero while the allocator reuses memory it already holds). Time is steady_clock around
+// Planner::solve(). The growth exponent is the least-squares slope of log(median) against log(cells) or log(boxes).
 //
 // usage: scaling_benchmark [--quick] [--runs N] [--time-limit S] [--out FILE.md]
 #include <sys/wait.h>
@@ -34,6 +35,7 @@
 #include <ompl/util/Console.h>
 
 #include "BenchmarkProvenance.h"
+#include "HeapCounter.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/world/OccupancyGrid.h"
@@ -48,6 +50,7 @@ namespace
         int solved{0};
         double seconds{0.0};
         double peakMB{0.0};
+        double heapMB{0.0};
         double vertices{0.0};
     };
 
@@ -93,10 +96,13 @@ namespace
                 setup->setup();
                 std::ofstream("/proc/self/clear_refs") << "5";  // reset VmHWM to the current RSS
                 const long before = statusKb("VmRSS:");
+                bgonav::benchmark::resetHeapPeak();
+                const std::size_t heapBefore = bgonav::benchmark::heapLiveBytes();
                 const auto t0 = std::chrono::steady_clock::now();
                 const ob::PlannerStatus status = p->solve(ob::timedPlannerTerminationCondition(timeLimit));
                 m.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
                 m.peakMB = double(statusKb("VmHWM:") - before) / 1024.0;
+                m.heapMB = double(bgonav::benchmark::heapPeakBytes() - heapBefore) / (1024.0 * 1024.0);
                 m.solved = status == ob::PlannerStatus::EXACT_SOLUTION ? 1 : 0;
                 ob::PlannerData data(setup->getSpaceInformation());
                 p->getPlannerData(data);
@@ -240,7 +246,7 @@ namespace
         double x{0};  // cells or boxes
         std::size_t boxes{0};
         int solved{0}, runs{0};
-        double time{0}, peak{0}, vertices{0};
+        double time{0}, peak{0}, heap{0}, vertices{0};
     };
 }  // namespace
 
@@ -249,7 +255,7 @@ int main(int argc, char **argv)
     const auto begin = std::chrono::steady_clock::now();
     const std::string loadBefore = bgonav::benchmark::loadAverage();
     int runs = 3;
-    double timeLimit = 20.0;
+    double timeLimit = 60.0;  // the sampling planners need about 20-60 s on the 1024 x 1024 grid
     bool quick = false;
     std::string outFile;
     for (int i = 1; i < argc; ++i)
@@ -279,7 +285,7 @@ int main(int argc, char **argv)
         for (const auto &planner : planners)
         {
             const int count = planner == "astar" ? 1 : runs;  // A* is deterministic
-            std::vector<double> times, peaks, vertices;
+            std::vector<double> times, peaks, heaps, vertices;
             Row row{family, size, planner, x, problem.scenario.boxes.size()};
             for (int r = 0; r < count; ++r)
             {
@@ -290,10 +296,12 @@ int main(int argc, char **argv)
                 ++row.solved;
                 times.push_back(m.seconds);
                 peaks.push_back(m.peakMB);
+                heaps.push_back(m.heapMB);
                 vertices.push_back(m.vertices);
             }
             row.time = median(times);
             row.peak = median(peaks);
+            row.heap = median(heaps);
             row.vertices = median(vertices);
             std::cerr << family << " " << size << " " << planner << ": " << row.solved << "/" << row.runs << ", "
                       << fmt("%.1f", row.time * 1000) << " ms" << std::endl;
@@ -309,21 +317,25 @@ int main(int argc, char **argv)
     {
         std::string planner;
         double gridTime, gridMemory, boxTime, boxMemory;
+        std::string unsolved;  // sizes without a solved run (left out of the fits)
     };
     std::vector<Fit> fits;
     for (const auto &planner : planners)
     {
         std::vector<double> gx, gt, gm, bx, bt, bm;
+        std::string unsolved;
         for (const auto &r : rows)
         {
             if (r.planner != planner)
                 continue;
+            if (r.solved == 0)
+                unsolved += (unsolved.empty() ? "" : ", ") + r.size;
             if (r.family == "grid")
-                gx.push_back(r.x), gt.push_back(r.time), gm.push_back(r.peak);
+                gx.push_back(r.x), gt.push_back(r.time), gm.push_back(r.heap);
             else
-                bx.push_back(r.x), bt.push_back(r.time), bm.push_back(r.peak);
+                bx.push_back(r.x), bt.push_back(r.time), bm.push_back(r.heap);
         }
-        fits.push_back({planner, slope(gx, gt), slope(gx, gm), slope(bx, bt), slope(bx, bm)});
+        fits.push_back({planner, slope(gx, gt), slope(gx, gm), slope(bx, bt), slope(bx, bm), unsolved});
     }
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -334,21 +346,24 @@ int main(int argc, char **argv)
            "7), 1 cell = 1 m, start and goal near opposite corners, planning radius 1 mm, A* on the cell-centre "
            "lattice (1 m); the FCL world holds the blocked cells merged into boxes. (b) A 1000 m x 1000 m world "
            "with k random boxes of 2-6 m (seed 11), planning radius 0.5 m, A* lattice 5 m (the same lattice for "
-           "every k, so only its collision checks get dearer). Every run is a forked child; peak RSS added = "
-           "VmHWM - VmRSS at the start of solve() (whole pages, allocator slack included).\n\n"
-        << "| family | map | FCL boxes | planner | solved | median time (ms) | median peak RSS added (MB) | median "
-           "graph vertices |\n|---|---|---|---|---|---:|---:|---:|\n";
+           "every k, so only its collision checks get dearer). Every run is a forked child. Memory: \"heap peak "
+           "added\" = the most C++ heap bytes live during solve() above those live at its start (every operator "
+           "new of the program, OMPL and FCL included; exact); \"RSS peak added\" = VmHWM - VmRSS at the start of "
+           "solve() (whole pages; near 0 while the allocator reuses memory it already holds, so it is coarse).\n\n"
+        << "| family | map | FCL boxes | planner | solved | median time (ms) | median heap peak added (MB) | median "
+           "RSS peak added (MB) | median graph vertices |\n|---|---|---|---|---|---:|---:|---:|---:|\n";
     for (const auto &r : rows)
         out << "| " << r.family << " | " << r.size << " | " << r.boxes << " | " << r.planner << " | " << r.solved << "/"
-            << r.runs << " | " << fmt("%.2f", r.time * 1000) << " | " << fmt("%.2f", r.peak) << " | "
-            << fmt("%.0f", r.vertices) << " |\n";
-    out << "\nGrowth exponent b in cost ~ n^b (least-squares slope on log-log over the solved sizes; n = cells for "
-           "the grids, boxes for the box worlds):\n\n"
+            << r.runs << " | " << fmt("%.2f", r.time * 1000) << " | " << fmt("%.3f", r.heap) << " | "
+            << fmt("%.2f", r.peak) << " | " << fmt("%.0f", r.vertices) << " |\n";
+    out << "\nGrowth exponent b in cost ~ n^b (least-squares slope of log(median) on log(n) over the solved sizes; "
+           "n = cells for the grids, boxes for the box worlds; memory = heap peak added):\n\n"
         << "| planner | grid: time b vs cells | grid: memory b vs cells | boxes: time b vs boxes | boxes: memory b vs "
-           "boxes |\n|---|---:|---:|---:|---:|\n";
+           "boxes | sizes not solved (left out of the fit) |\n|---|---:|---:|---:|---:|---|\n";
     for (const auto &f : fits)
         out << "| " << f.planner << " | " << fmt("%.2f", f.gridTime) << " | " << fmt("%.2f", f.gridMemory) << " | "
-            << fmt("%.2f", f.boxTime) << " | " << fmt("%.2f", f.boxMemory) << " |\n";
+            << fmt("%.2f", f.boxTime) << " | " << fmt("%.2f", f.boxMemory) << " | "
+            << (f.unsolved.empty() ? std::string("none") : f.unsolved) << " |\n";
     out << "\nHow the cost grows (from the exponents above; on the grids the number of FCL boxes grows with the "
            "cells too, so a sampling planner's time mixes more collision geometry with longer paths):\n\n";
     for (const auto &f : fits)
@@ -356,7 +371,10 @@ int main(int argc, char **argv)
             << fmt("%.2f", f.gridTime) << "), memory " << growthWords(f.gridMemory) << " (b = "
             << fmt("%.2f", f.gridMemory) << "); in the number of boxes time " << growthWords(f.boxTime) << " (b = "
             << fmt("%.2f", f.boxTime) << "), memory " << growthWords(f.boxMemory) << " (b = "
-            << fmt("%.2f", f.boxMemory) << ").\n";
+            << fmt("%.2f", f.boxMemory) << ")"
+            << (f.unsolved.empty() ? std::string(".")
+                                   : "; no run solved " + f.unsolved + " within the limit, so b is fitted without it.")
+            << "\n";
     std::cout << out.str();
     if (!outFile.empty())
     {
