@@ -197,3 +197,20 @@ sim: {dt: 0.1, time_limit: 12, stop_on_collision: STOP}
         EXPECT_LT(r.simTime, 6.0);  // reaches x = 2 after 5.5 s
     }
 }
+
+// The shuttles of T4 reverse at the ends of their tracks; EA-DWA's track-learning forecast and its safe stop among
+// movers must keep every run free of contact (counted by the simulator's swept check) and bring it to the goal.
+TEST(Simulation, EaDwaFliesT4AmongReversingShuttlesWithoutContact)
+{
+    SimRequest request;
+    request.global = "none";
+    request.local = "ea-dwa";
+    SimRunner runner(loadSimScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/t4_dynamic_small.yaml"), request);
+    for (std::uint64_t seed = 1; seed <= 8; ++seed)
+    {
+        const RunResult r = runner.run(seed);
+        EXPECT_EQ(r.collisions, 0) << "seed " << seed;
+        EXPECT_TRUE(r.success) << "seed " << seed << ": " << r.outcome;
+        EXPECT_GT(r.minDynamicClearance, 0.0) << "seed " << seed;
+    }
+}
