@@ -235,9 +235,11 @@ namespace
             return "sublinear";
         if (b <= 1.2)
             return "about linear";
-        if (b <= 1.6)
+        if (b < 1.8)
             return "between linear and quadratic";
-        return "quadratic or faster";
+        if (b <= 2.2)
+            return "about quadratic";
+        return "faster than quadratic";
     }
 
     struct Row
@@ -318,6 +320,14 @@ int main(int argc, char **argv)
         std::string planner;
         double gridTime, gridMemory, boxTime, boxMemory;
         std::string unsolved;  // sizes without a solved run (left out of the fits)
+        std::string gridSteps, boxSteps;  // time exponents between consecutive sizes
+    };
+    // The slope between each pair of consecutive sizes: a single power law can hide a knee.
+    auto steps = [](const std::vector<double> &x, const std::vector<double> &y) {
+        std::string text;
+        for (std::size_t i = 1; i < x.size(); ++i)
+            text += (i > 1 ? ", " : "") + fmt("%.2f", slope({x[i - 1], x[i]}, {y[i - 1], y[i]}));
+        return text;
     };
     std::vector<Fit> fits;
     for (const auto &planner : planners)
@@ -335,7 +345,8 @@ int main(int argc, char **argv)
             else
                 bx.push_back(r.x), bt.push_back(r.time), bm.push_back(r.heap);
         }
-        fits.push_back({planner, slope(gx, gt), slope(gx, gm), slope(bx, bt), slope(bx, bm), unsolved});
+        fits.push_back({planner, slope(gx, gt), slope(gx, gm), slope(bx, bt), slope(bx, bm), unsolved, steps(gx, gt),
+                        steps(bx, bt)});
     }
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
@@ -359,19 +370,21 @@ int main(int argc, char **argv)
     out << "\nGrowth exponent b in cost ~ n^b (least-squares slope of log(median) on log(n) over the solved sizes; "
            "n = cells for the grids, boxes for the box worlds; memory = heap peak added):\n\n"
         << "| planner | grid: time b vs cells | grid: memory b vs cells | boxes: time b vs boxes | boxes: memory b vs "
-           "boxes | sizes not solved (left out of the fit) |\n|---|---:|---:|---:|---:|---|\n";
+           "boxes | grid: time b per step (cells x4) | boxes: time b per step (boxes x10) | sizes not solved "
+           "(left out of the fit) |\n|---|---:|---:|---:|---:|---|---|---|\n";
     for (const auto &f : fits)
         out << "| " << f.planner << " | " << fmt("%.2f", f.gridTime) << " | " << fmt("%.2f", f.gridMemory) << " | "
-            << fmt("%.2f", f.boxTime) << " | " << fmt("%.2f", f.boxMemory) << " | "
-            << (f.unsolved.empty() ? std::string("none") : f.unsolved) << " |\n";
+            << fmt("%.2f", f.boxTime) << " | " << fmt("%.2f", f.boxMemory) << " | " << f.gridSteps << " | "
+            << f.boxSteps << " | " << (f.unsolved.empty() ? std::string("none") : f.unsolved) << " |\n";
     out << "\nHow the cost grows (from the exponents above; on the grids the number of FCL boxes grows with the "
            "cells too, so a sampling planner's time mixes more collision geometry with longer paths):\n\n";
     for (const auto &f : fits)
         out << "- " << f.planner << ": time " << growthWords(f.gridTime) << " in the number of cells (b = "
-            << fmt("%.2f", f.gridTime) << "), memory " << growthWords(f.gridMemory) << " (b = "
-            << fmt("%.2f", f.gridMemory) << "); in the number of boxes time " << growthWords(f.boxTime) << " (b = "
-            << fmt("%.2f", f.boxTime) << "), memory " << growthWords(f.boxMemory) << " (b = "
-            << fmt("%.2f", f.boxMemory) << ")"
+            << fmt("%.2f", f.gridTime) << "; per fourfold step " << f.gridSteps << "), memory "
+            << growthWords(f.gridMemory) << " (b = " << fmt("%.2f", f.gridMemory) << "); in the number of boxes time "
+            << growthWords(f.boxTime) << " (b = " << fmt("%.2f", f.boxTime) << "; per tenfold step " << f.boxSteps
+            << "), memory "
+            << growthWords(f.boxMemory) << " (b = " << fmt("%.2f", f.boxMemory) << ")"
             << (f.unsolved.empty() ? std::string(".")
                                    : "; no run solved " + f.unsolved + " within the limit, so b is fitted without it.")
             << "\n";
