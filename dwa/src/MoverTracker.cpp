@@ -207,6 +207,24 @@ namespace bgonav::dwa
         return f;
     }
 
+    namespace
+    {
+        ForecastBox hull(const ForecastBox &a, const ForecastBox &b)
+        {
+            const Eigen::Vector2d low = (a.centre - a.halfSize).cwiseMin(b.centre - b.halfSize);
+            const Eigen::Vector2d high = (a.centre + a.halfSize).cwiseMax(b.centre + b.halfSize);
+            return {0.5 * (low + high), 0.5 * (high - low)};
+        }
+
+        void fillTail(MoverForecast &f)
+        {
+            f.tail.resize(f.boxes.size());
+            f.tail.back() = f.boxes.back();
+            for (std::size_t k = f.boxes.size() - 1; k-- > 0;)
+                f.tail[k] = hull(f.boxes[k], f.tail[k + 1]);
+        }
+    }  // namespace
+
     void MoverTracker::forecast(const std::vector<PerceivedObstacle> &movers, double step, std::size_t count,
                                 std::vector<MoverForecast> &out) const
     {
@@ -215,6 +233,7 @@ namespace bgonav::dwa
         {
             const TrackKnowledge *k = movers[i].id >= 0 ? knowledge(movers[i].id) : nullptr;
             out[i] = forecastOne(movers[i], k != nullptr && !k->reacquired ? k : nullptr, step, count);
+            fillTail(out[i]);
         }
     }
 }  // namespace bgonav::dwa

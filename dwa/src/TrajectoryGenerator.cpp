@@ -148,6 +148,22 @@ namespace bgonav::dwa
                        radius >
                    margin + slack;
         };
+        // Every point of the braking lies within its length of the start: a mover whose whole remaining
+        // forecast (and whose `ever`) is farther than that needs no check along it.
+        const double reach = v * v / (2.0 * config_.effectiveBrakeDecel()) + v * h;
+        constexpr std::size_t kMaxCulled = 64;
+        bool near[kMaxCulled];
+        bool anyNear = movers.size() > kMaxCulled;
+        for (std::size_t i = 0; i < movers.size() && i < kMaxCulled; ++i)
+        {
+            const MoverForecast &m = movers[i];
+            const bool tailNear = m.tail.empty() || !clear(m.tail[std::min(k, m.tail.size() - 1)],
+                                                           reach + 0.5 * (v + m.speed) * h);
+            near[i] = tailNear;
+            anyNear = anyNear || tailNear || !clear(m.ever, reach);
+        }
+        if (!anyNear)
+            return true;
         while (v > 0.0)
         {
             v = std::max(0.0, v - dv);
@@ -156,9 +172,12 @@ namespace bgonav::dwa
             y += v * std::sin(theta) * h;
             theta += w * h;
             ++k;
-            for (const MoverForecast &m : movers)
-                if (!clear(m.boxes[std::min(k, m.boxes.size() - 1)], 0.5 * (v + m.speed) * h))
+            for (std::size_t i = 0; i < movers.size(); ++i)
+            {
+                const MoverForecast &m = movers[i];
+                if ((i >= kMaxCulled || near[i]) && !clear(m.boxes[std::min(k, m.boxes.size() - 1)], 0.5 * (v + m.speed) * h))
                     return false;
+            }
         }
         for (const MoverForecast &m : movers)
             if (!clear(m.ever, 0.0))

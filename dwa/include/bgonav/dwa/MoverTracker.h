@@ -28,6 +28,8 @@ namespace bgonav::dwa
         double step{0.1};
         double speed{0.0};
         std::vector<ForecastBox> boxes;
+        /** \brief tail[k] covers boxes[k .. end]: one test rules the mover out of a whole braking continuation. */
+        std::vector<ForecastBox> tail;
         ForecastBox ever;
 
         /** \brief The box at time t >= 0: the instant at or before t, or the last box beyond the table. */
