@@ -36,12 +36,11 @@ namespace bgonav::dwa
         return result;
     }
 
-    VelocityWindow DangerGovernor::limitWindow(const VelocityWindow &window, DangerZone zone, double currentSpeed) const
+    VelocityWindow DangerGovernor::limitWindow(const VelocityWindow &window, DangerZone zone) const
     {
         VelocityWindow limited = window;
         if (zone == DangerZone::Controllable)
         {
-            (void)currentSpeed;
             const double half = 0.5 * config_.max_speed;
             limited.vMax = std::min(window.vMax, std::max(window.vMin, half));
         }

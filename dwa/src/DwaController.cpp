@@ -39,6 +39,18 @@ namespace bgonav::dwa
         return std::max(0, previous_hold_ - perControl);
     }
 
+    bool DwaController::admit(const UavState &state, double v, double w, int hold)
+    {
+        if (!generator_.rollout(state, v, w, hold, forecasts_, scratch_))
+            return false;
+        sample_v_.push_back(v);
+        sample_w_.push_back(w);
+        sample_hold_.push_back(hold);
+        for (std::size_t c = 0; c < critics_.size(); ++c)
+            raw_[c].push_back(critics_[c]->scoreTrajectory(scratch_));
+        return true;
+    }
+
     std::string DwaController::name() const { return config_.preset.empty() ? "dwa" : config_.preset; }
 
     void DwaController::reset()
@@ -59,7 +71,7 @@ namespace bgonav::dwa
         std::size_t candidates = 0;
         auto evaluate = [&](double v, double w, int hold) {
             ++candidates;
-            if (!generator_.rollout(state, v, w, hold, forecasts_, scratch_))
+            if (!admit(state, v, w, hold))
             {
                 // Rank: steps until the first predicted contact; a rollout that only fails the safe-stop
                 // test ranks above every contact within the horizon.
@@ -70,13 +82,7 @@ namespace bgonav::dwa
                     fallback_v_ = v;
                     fallback_w_ = w;
                 }
-                return;
             }
-            sample_v_.push_back(v);
-            sample_w_.push_back(w);
-            sample_hold_.push_back(hold);
-            for (std::size_t c = 0; c < critics_.size(); ++c)
-                raw_[c].push_back(critics_[c]->scoreTrajectory(scratch_));
         };
         for (int i = 0; i < nv; ++i)
         {
@@ -172,7 +178,7 @@ namespace bgonav::dwa
         const VelocityWindow reachable = computeWindow(config_, v0, w0);
         // Stopping in front of a mover that keeps closing in only waits for the hit: evade instead.
         const bool evadeNow = windowZone == DangerZone::Extreme && danger.closing && config_.evade_closing;
-        VelocityWindow window = evadeNow ? reachable : governor_.limitWindow(reachable, windowZone, v0);
+        VelocityWindow window = evadeNow ? reachable : governor_.limitWindow(reachable, windowZone);
         if (config_.goal_approach)
         {
             const double toGoal = (tracker_.keyPoints().back() - position).norm();
@@ -213,15 +219,8 @@ namespace bgonav::dwa
             // Nothing fresh is admissible: the rest of the last plan, outside the window if need be (its target
             // was reachable when chosen and the plan follows the limits since).
             ++candidates;
-            if (generator_.rollout(state, previous_v_, previous_w_, remainingHold(), forecasts_, scratch_))
-            {
-                sample_v_.push_back(previous_v_);
-                sample_w_.push_back(previous_w_);
-                sample_hold_.push_back(remainingHold());
-                for (std::size_t c = 0; c < critics_.size(); ++c)
-                    raw_[c].push_back(critics_[c]->scoreTrajectory(scratch_));
+            if (admit(state, previous_v_, previous_w_, remainingHold()))
                 evasive = true;
-            }
         }
 
         ControlOutput out;
@@ -277,8 +276,8 @@ namespace bgonav::dwa
         // A plan whose hold phase is over is braking: the target is then standstill.
         out.targetV = previous_hold_ > 0 ? previous_v_ : 0.0;
         out.targetW = previous_hold_ > 0 ? previous_w_ : 0.0;
-        const double dv = (out.targetV < v0 ? config_.effectiveBrakeDecel() : config_.max_accel) * config_.dt;
-        out.v = approach(v0, out.targetV, previous_hold_ > 0 ? config_.max_accel * config_.dt : dv);
+        out.v = previous_hold_ > 0 ? approach(v0, out.targetV, config_.max_accel * config_.dt)
+                                   : std::max(0.0, v0 - config_.effectiveBrakeDecel() * config_.dt);
         out.w = approach(w0, out.targetW, config_.max_yaw_accel * config_.dt);
         if (out.stopped)
             out.v = std::max(0.0, v0 - config_.effectiveBrakeDecel() * config_.dt);

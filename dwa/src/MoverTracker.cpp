@@ -131,9 +131,10 @@ namespace bgonav::dwa
             f.speed = speed;
             for (std::size_t k = 0; k < f.boxes.size(); ++k)
                 f.boxes[k] = grown({c + u * (k * step), h}, k * step);
-            f.ever = speed < kMovingSpeed && growth == 0.0 ? ForecastBox{c, h} : unboundedAlong(c, h, u);
-            if (speed < kMovingSpeed && growth > 0.0)
-                f.ever = ForecastBox{c, Eigen::Vector2d::Constant(kInf)};
+            if (speed >= kMovingSpeed)
+                f.ever = unboundedAlong(c, h, u);
+            else
+                f.ever = growth > 0.0 ? ForecastBox{c, Eigen::Vector2d::Constant(kInf)} : ForecastBox{c, h};
             return f;
         }
         if (model == MoverPrediction::Reversible)

@@ -51,6 +51,7 @@ namespace bgonav::harness
             d.id = i;
             d.obstacle.centre = *measured;
             d.obstacle.halfSize = half;
+            d.obstacle.id = static_cast<int>(i);
             Track &track = tracks_[i];
             if (track.valid && time > track.time && time - track.time <= config_.trackTimeout)
             {

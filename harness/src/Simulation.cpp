@@ -140,10 +140,7 @@ namespace bgonav::harness
 
             std::vector<dwa::PerceivedObstacle> perceived;
             for (const Detection &d : sensor.sense(pose, t, movers))
-            {
                 perceived.push_back(d.obstacle);
-                perceived.back().id = static_cast<int>(d.id);
-            }
             const dwa::UavState state{pose.x, pose.y, pose.heading, v, w};
 
             const auto begin = std::chrono::steady_clock::now();

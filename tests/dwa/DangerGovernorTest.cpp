@@ -54,19 +54,19 @@ TEST(DangerGovernor, ControllableZoneHalvesTheSpeedAndExtremeZoneStops)
     const Config c = makePreset("ea-dwa");  // max_speed 2
     DangerGovernor g(c);
     const VelocityWindow horizon{0.4, 1.6, -0.3, 0.3};
-    VelocityWindow w = g.limitWindow(horizon, DangerZone::Controllable, 1.5);
+    VelocityWindow w = g.limitWindow(horizon, DangerZone::Controllable);
     EXPECT_DOUBLE_EQ(w.vMin, 0.4);
     EXPECT_DOUBLE_EQ(w.vMax, 1.0);
     EXPECT_DOUBLE_EQ(w.wMin, -0.3);
     EXPECT_DOUBLE_EQ(w.wMax, 0.3);
     // Half speed not reachable within the window: the slowest reachable speed.
     const VelocityWindow period{1.48, 1.52, -0.1, 0.1};
-    w = g.limitWindow(period, DangerZone::Controllable, 1.5);
+    w = g.limitWindow(period, DangerZone::Controllable);
     EXPECT_DOUBLE_EQ(w.vMax, 1.48);
-    w = g.limitWindow(horizon, DangerZone::Extreme, 1.0);
+    w = g.limitWindow(horizon, DangerZone::Extreme);
     EXPECT_DOUBLE_EQ(w.vMin, 0.0);
     EXPECT_DOUBLE_EQ(w.vMax, 0.0);
-    w = g.limitWindow(horizon, DangerZone::Safe, 1.0);
+    w = g.limitWindow(horizon, DangerZone::Safe);
     EXPECT_DOUBLE_EQ(w.vMax, 1.6);
 }
 

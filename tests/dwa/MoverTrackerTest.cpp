@@ -36,6 +36,16 @@ namespace
         }
     };
 
+    /** A 0.6 m box at (1, 2) moving east at 0.5 m/s. */
+    PerceivedObstacle eastbound()
+    {
+        PerceivedObstacle m;
+        m.centre = {1.0, 2.0};
+        m.halfSize = {0.3, 0.3};
+        m.velocity = {0.5, 0.0};
+        return m;
+    }
+
     PerceivedObstacle sensed(const Shuttle &shuttle, double t, double dt, const Eigen::Vector2d &half)
     {
         PerceivedObstacle o;
@@ -52,11 +62,7 @@ TEST(MoverTracker, ConstantVelocityPutsTheBoxWhereTheVelocityCarriesIt)
     Config c = makePreset("ea-dwa");
     c.mover_prediction = MoverPrediction::ConstantVelocity;
     MoverTracker tracker(c);
-    PerceivedObstacle m;
-    m.centre = {1.0, 2.0};
-    m.halfSize = {0.3, 0.3};
-    m.velocity = {0.5, 0.0};
-    const MoverForecast f = tracker.forecastOne(m, nullptr, 0.1, 31);
+    const MoverForecast f = tracker.forecastOne(eastbound(), nullptr, 0.1, 31);
     ASSERT_EQ(f.boxes.size(), 31u);
     EXPECT_NEAR(f.boxes[20].centre.x(), 2.0, 1e-12);
     EXPECT_NEAR(f.boxes[20].halfSize.x(), 0.3, 1e-12);
@@ -67,11 +73,7 @@ TEST(MoverTracker, ReversibleCoversBothDirectionsOfTheLine)
     Config c = makePreset("ea-dwa");
     c.mover_prediction = MoverPrediction::Reversible;
     MoverTracker tracker(c);
-    PerceivedObstacle m;
-    m.centre = {1.0, 2.0};
-    m.halfSize = {0.3, 0.3};
-    m.velocity = {0.5, 0.0};
-    const MoverForecast f = tracker.forecastOne(m, nullptr, 0.1, 31);
+    const MoverForecast f = tracker.forecastOne(eastbound(), nullptr, 0.1, 31);
     const Eigen::Vector2d half(0.3, 0.3);
     EXPECT_TRUE(contains(f.boxes[20], {2.0, 2.0}, half));
     EXPECT_TRUE(contains(f.boxes[20], {0.0, 2.0}, half));

@@ -33,7 +33,7 @@ namespace bgonav::dwa
         DangerAssessment assess(const UavState &state, const std::vector<PerceivedObstacle> &movers) const;
 
         /** \brief The window after the zone's speed cap. */
-        VelocityWindow limitWindow(const VelocityWindow &window, DangerZone zone, double currentSpeed) const;
+        VelocityWindow limitWindow(const VelocityWindow &window, DangerZone zone) const;
 
     private:
         Config config_;

@@ -40,6 +40,9 @@ namespace bgonav::dwa
         /** \brief Rolls out and scores the window's samples, appending the admissible ones; returns how
             many were sampled. */
         std::size_t sampleWindow(const UavState &state, const VelocityWindow &window);
+        /** \brief Rolls out (v, w) held for `hold` sub-steps; if admissible, appends it and its critics' raw
+            scores to the samples. scratch_ holds the rollout either way. */
+        bool admit(const UavState &state, double v, double w, int hold);
         /** \brief Sub-steps of the last plan's hold phase left after one more control period. */
         int remainingHold() const;
 
