@@ -34,7 +34,7 @@ sim: {dt: 0.1, goal_tolerance: 0.3, time_limit: 60}
     }
 
     // Exact-by-construction check of one flown step, independent of SweptCollision: the unicycle with
-    // constant (v, w) is sampled 2000 times per step (arc between samples <= 1.5 m/s * 0.1 s / 2000 = 75 um),
+    // constant (v, w) is sampled 2000 times per step (arc between samples <= 2 m/s * 0.1 s / 2000 = 0.1 mm),
     // and the clearance must exceed that sampling gap. Returns the smallest clearance seen.
     double stepClearance(const SimScenario &s, const std::vector<MovingObstacle> &movers,
                          const TrajectorySample &a, const TrajectorySample &b)
@@ -206,11 +206,21 @@ TEST(Simulation, EaDwaFliesT4AmongReversingShuttlesWithoutContact)
     request.global = "none";
     request.local = "ea-dwa";
     SimRunner runner(loadSimScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/t4_dynamic_small.yaml"), request);
+    const Simulation sim(runner.scenario(), runner.world());
     for (std::uint64_t seed = 1; seed <= 8; ++seed)
     {
         const RunResult r = runner.run(seed);
         EXPECT_EQ(r.collisions, 0) << "seed " << seed;
         EXPECT_TRUE(r.success) << "seed " << seed << ": " << r.outcome;
-        EXPECT_GT(r.minDynamicClearance, 0.0) << "seed " << seed;
+        // Checked independently of the simulator: every flown step against the movers' true motion, and the end.
+        ASSERT_GE(r.trajectory.size(), 2u);
+        const std::vector<MovingObstacle> movers = sim.moversForSeed(seed);
+        double minClearance = 1e9;
+        for (std::size_t i = 1; i < r.trajectory.size(); ++i)
+            minClearance = std::min(minClearance, stepClearance(runner.scenario(), movers, r.trajectory[i - 1],
+                                                                r.trajectory[i]));
+        EXPECT_GT(minClearance, 1e-4) << "seed " << seed;
+        const auto &last = r.trajectory.back();
+        EXPECT_LE(std::hypot(last.x - 10.0, last.y - 8.0), 0.3 + 1e-9) << "seed " << seed;
     }
 }
