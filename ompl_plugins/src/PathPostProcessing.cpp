@@ -7,6 +7,7 @@
 #include <ompl/base/SpaceInformation.h>
 
 #include "bgonav/ompl_plugins/PositionAccess.h"
+#include "bgonav/ompl_plugins/WorldValidity.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -140,6 +141,9 @@ bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints 
     const ob::StateSpacePtr &space = si->getStateSpace();
     ob::State *p = si->allocState();
     ob::State *q = si->allocState();
+    // P and Q lie on valid motions U -> V and V -> W: under exact validation P is valid and U -> P, Q -> W are
+    // valid; a sampling validator checks a sub-segment at other points than the whole one, so it must be asked.
+    const bool exact = exactWorldValidation(*si);
     bool completed = true;
     // Cut resolution and the per-round stop: 5e-4 of the input length (0.06 m on a 115 m path). A cut shorter
     // than the resolution changes the length by less than that, and a round that gains less than it is the last.
@@ -174,7 +178,7 @@ bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints 
                 }
                 // A motion validator may assume its first state valid (OMPL's discrete one does), so P is
                 // checked on its own.
-                return si->isValid(p) && si->checkMotion(p, q);
+                return (exact || si->isValid(p)) && si->checkMotion(p, q);
             };
             // Bisection to an absolute resolution (in distance along the shorter leg) rather than a fixed
             // number of halvings; the smallest useful cut is tried first, so a corner that is already taut
@@ -195,9 +199,7 @@ bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints 
             }
             if ((!pqAtLo && !feasible(lo)) || (v - u).norm() * lo < 1e-6)
                 continue;
-            // U->P and Q->W lie on the old segments, but a sampling validator checks a sub-segment at other
-            // points than the whole one, so they are checked as what they now are.
-            if (!si->checkMotion(s[i - 1], p) || !si->checkMotion(q, s[i + 1]))
+            if (!exact && (!si->checkMotion(s[i - 1], p) || !si->checkMotion(q, s[i + 1])))
                 continue;
             // p and q hold the cut points of lo.
             ob::State *np = si->cloneState(p);
@@ -234,10 +236,17 @@ void bgonav::postProcessPath(og::PathGeometric &path, const PostProcessingSteps 
 {
     // Each stage is kept only if the whole path is still valid under the problem's own motion validator,
     // checked in path order; otherwise the path of the stage before is restored. With an exact validator
-    // this never triggers; with a sampling one (OMPL's discrete validator) a moved vertex can land between
-    // two samples of an earlier check, and the promise "the returned path is valid" must still hold.
+    // this never triggers (each stage checks every motion it creates), so the check is skipped; with a sampling
+    // one (OMPL's discrete validator) a moved vertex can land between two samples of an earlier check, and the
+    // promise "the returned path is valid" must still hold.
+    const bool exact = exactWorldValidation(*path.getSpaceInformation());
     auto stage = [&](const char *name, auto &&apply)
     {
+        if (exact)
+        {
+            apply();
+            return;
+        }
         og::PathGeometric before(path);
         apply();
         if (!isPathValidInOrder(path))

@@ -106,11 +106,27 @@ bgonav::WorldMotionValidator::WorldMotionValidator(const ob::SpaceInformationPtr
     checkArguments(si, world_, radius_, "bgonav::WorldMotionValidator");
 }
 
+bool bgonav::WorldMotionValidator::endStateValid(const ob::State *s2) const
+{
+    const auto *checker = dynamic_cast<const WorldValidityChecker *>(si_->getStateValidityChecker().get());
+    if (checker && &checker->world() == world_.get() && checker->radius() == radius_)
+        return si_->satisfiesBounds(s2);
+    return si_->isValid(s2);
+}
+
+bool bgonav::exactWorldValidation(const ob::SpaceInformation &si)
+{
+    const auto *checker = dynamic_cast<const WorldValidityChecker *>(si.getStateValidityChecker().get());
+    const auto *validator = dynamic_cast<const WorldMotionValidator *>(si.getMotionValidator().get());
+    return checker && validator && &checker->world() == &validator->world() &&
+           checker->radius() == validator->radius();
+}
+
 bool bgonav::WorldMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const
 {
     // As OMPL's validators: s1 is assumed valid, s2 is checked with the installed validity checker.
     const ob::StateSpace &space = *si_->getStateSpace();
-    const bool ok = si_->isValid(s2) &&
+    const bool ok = endStateValid(s2) &&
                     world_->isSegmentFree(statePosition(space, s1), statePosition(space, s2), radius_);
     if (ok)
         ++valid_;
@@ -124,7 +140,7 @@ bool bgonav::WorldMotionValidator::checkMotion(const ob::State *s1, const ob::St
 {
     const ob::StateSpace &space = *si_->getStateSpace();
     const Eigen::Vector3d from = statePosition(space, s1), to = statePosition(space, s2);
-    if (si_->isValid(s2) && world_->isSegmentFree(from, to, radius_))
+    if (endStateValid(s2) && world_->isSegmentFree(from, to, radius_))
     {
         ++valid_;
         return true;

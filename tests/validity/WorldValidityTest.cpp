@@ -18,6 +18,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "../world/TestSupport.h"
+#include "bgonav/ompl_plugins/BGORRTConnect.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
 
 namespace ob = ompl::base;
@@ -336,6 +337,8 @@ TEST(WorldValidity, PlannedPathIsCollisionFreeUnderTheAnalyticReference)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const double radius = 1.0;
     std::vector<Box> boxes{box2(20, 0, 30, 70), box2(50, 30, 60, 100), box2(70, 0, 75, 60), box2(35, 75, 45, 85)};
+    for (int i = 0; i < 12; ++i)  // small blocks for the corner tightening and the B-spline to work around
+        boxes.push_back(box2(32 + 3 * i, 10 + 5 * (i % 4), 33.5 + 3 * i, 12 + 5 * (i % 4)));
     auto world = std::make_shared<World>(2, box2(0, 0, 100, 100), boxes);
     og::SimpleSetup ss(makeSpace(SpaceKind::RealVector2, 100.0));
     useWorld(ss.getSpaceInformation(), world, radius);
@@ -345,19 +348,31 @@ TEST(WorldValidity, PlannedPathIsCollisionFreeUnderTheAnalyticReference)
     goal[0] = 85.0;
     goal[1] = 30.0;
     ss.setStartAndGoalStates(start, goal);
-    ss.setPlanner(std::make_shared<og::RRTConnect>(ss.getSpaceInformation()));
-    for (int run = 0; run < 5; ++run)
+    // BGO-RRT-Connect's post-processing skips the checks that exact validation makes redundant
+    // (exactWorldValidation): audited here against the analytic reference, with and without the graph search.
+    const auto &si = ss.getSpaceInformation();
+    auto bgo = std::make_shared<BGORRTConnect>(si);
+    auto bgoGraph = std::make_shared<BGORRTConnect>(si);
+    bgoGraph->setGraphNeighbors(10);
+    for (const ob::PlannerPtr &planner :
+         std::vector<ob::PlannerPtr>{std::make_shared<og::RRTConnect>(si), bgo, bgoGraph})
     {
-        ss.clear();
-        ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
-        ss.simplifySolution();
-        const og::PathGeometric &path = ss.getSolutionPath();
-        ASSERT_GE(path.getStateCount(), 2u);
-        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        ss.setPlanner(planner);
+        for (int run = 0; run < 5; ++run)
         {
-            const Eigen::Vector3d p = statePosition(*ss.getStateSpace(), path.getState(i));
-            const Eigen::Vector3d q = statePosition(*ss.getStateSpace(), path.getState(i + 1));
-            EXPECT_GT(test::segmentBoxesDistance(p, q, boxes, 2), radius) << "run " << run << " segment " << i;
+            ss.clear();
+            ASSERT_EQ(ss.solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
+            if (planner->getName() == "RRTConnect")
+                ss.simplifySolution();
+            const og::PathGeometric &path = ss.getSolutionPath();
+            ASSERT_GE(path.getStateCount(), 2u);
+            for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+            {
+                const Eigen::Vector3d p = statePosition(*ss.getStateSpace(), path.getState(i));
+                const Eigen::Vector3d q = statePosition(*ss.getStateSpace(), path.getState(i + 1));
+                EXPECT_GT(test::segmentBoxesDistance(p, q, boxes, 2), radius)
+                    << planner->getName() << " run " << run << " segment " << i;
+            }
         }
     }
 }
@@ -379,4 +394,52 @@ TEST(WorldValidity, InstallationAndArguments)
     EXPECT_THROW(useWorld(si3, world2, 0.5), std::invalid_argument);  // 3D space, 2D world
     EXPECT_THROW(WorldValidityChecker(si, nullptr, 0.5), std::invalid_argument);
     EXPECT_THROW(WorldMotionValidator(si, world2, -0.1), std::invalid_argument);
+}
+
+namespace
+{
+    /** A user's own validity checker: the world's test plus a forbidden half-plane x > 5 that the world lacks. */
+    class StricterChecker : public ob::StateValidityChecker
+    {
+    public:
+        StricterChecker(const ob::SpaceInformationPtr &si, std::shared_ptr<const World> world)
+          : ob::StateValidityChecker(si), inner_(si, std::move(world), 0.25)
+        {
+        }
+        bool isValid(const ob::State *state) const override
+        {
+            return inner_.isValid(state) && statePosition(*si_->getStateSpace(), state).x() <= 5.0;
+        }
+
+    private:
+        WorldValidityChecker inner_;
+    };
+}  // namespace
+
+TEST(WorldValidity, MotionEndStateAsksAForeignValidityCheckerAndExactnessIsReportedOnlyForOneWorld)
+{
+    auto world = std::make_shared<World>(2, box2(0, 0, 10, 10), std::vector<Box>{box2(2, 2, 4, 4)});
+    auto si = std::make_shared<ob::SpaceInformation>(makeSpace(SpaceKind::RealVector2, 10.0));
+    useWorld(si, world, 0.25);
+    si->setup();
+    EXPECT_TRUE(exactWorldValidation(*si));
+    ob::ScopedState<> a(si), b(si);
+    a[0] = 1.0, a[1] = 8.0, b[0] = 8.0, b[1] = 8.0;  // free of the box, ends in the user's forbidden half-plane
+    EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
+
+    // The motion validator's end-state shortcut holds only for its own world's checker: a user's checker is asked.
+    si->setStateValidityChecker(std::make_shared<StricterChecker>(si, world));
+    EXPECT_FALSE(exactWorldValidation(*si));
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
+    b[0] = 4.5;
+    EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
+
+    // Same world, another radius: not exact either (the capsule of 0.25 does not contain a sphere of 0.5).
+    si->setStateValidityChecker(std::make_shared<WorldValidityChecker>(si, world, 0.5));
+    EXPECT_FALSE(exactWorldValidation(*si));
+    a[0] = 3.0, a[1] = 8.0, b[0] = 3.0, b[1] = 4.4;  // ends 0.4 above the box: free at 0.25, not at 0.5
+    EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
+    si->setStateValidityChecker(std::make_shared<WorldValidityChecker>(si, world, 0.25));
+    EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
+    EXPECT_TRUE(exactWorldValidation(*si));
 }
