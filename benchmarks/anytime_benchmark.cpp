@@ -25,9 +25,12 @@
 // All planners get the same path-length objective with a cost threshold of 0 (never satisfied, so RRT* and BIT*
 // use the whole budget); the one-shot planners get the budget as their time limit.
 //
-// usage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--out FILE.md]
+// usage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--problem TEXT] [--one-shot-only]
+//                          [--bgo-param KEY=VALUE]... [--out FILE.md]
 //   defaults: 50 runs, budget 5 s, seed 1, two problems per Moving AI map. --quick: at most 5 runs and 1 s, one
-//   problem per Moving AI map. --out writes the markdown fragment (docs/anytime.md; `bgonav reproduce` includes it).
+//   problem per Moving AI map. --problem: only problems whose label contains TEXT; --one-shot-only: leave out
+//   RRT* and BIT* (which use the whole budget; best known then comes from the references and the one-shot rows);
+//   --bgo-param: a BGO-RRT-Connect parameter over the scenario's (repeatable; the row's label says so). --out writes the markdown fragment (docs/anytime.md; `bgonav reproduce` includes it).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -249,7 +252,8 @@ namespace
     int usage(const std::string &error)
     {
         std::cerr << "anytime_benchmark: " << error
-                  << "\nusage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--out FILE.md]\n";
+                  << "\nusage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--problem TEXT] "
+                     "[--one-shot-only] [--bgo-param KEY=VALUE]... [--out FILE.md]\n";
         return 2;
     }
 } // namespace
@@ -260,7 +264,9 @@ int main(int argc, char **argv)
     double budget = 5.0;
     std::uint32_t seed = 1;
     bool quick = false;
-    std::string outFile;
+    std::string outFile, problemFilter;
+    bool oneShotOnly = false;
+    bgonav::ParamMap bgoParams;
     for (int i = 1; i < argc; ++i)
     {
         const std::string arg = argv[i];
@@ -275,6 +281,18 @@ int main(int argc, char **argv)
             seed = std::uint32_t(std::atol(argv[++i]));
         else if (arg == "--out" && hasValue)
             outFile = argv[++i];
+        else if (arg == "--problem" && hasValue)
+            problemFilter = argv[++i];
+        else if (arg == "--one-shot-only")
+            oneShotOnly = true;
+        else if (arg == "--bgo-param" && hasValue)
+        {
+            const std::string kv = argv[++i];
+            const auto eq = kv.find('=');
+            if (eq == std::string::npos || eq == 0)
+                return usage("--bgo-param expects key=value, got '" + kv + "'");
+            bgoParams[kv.substr(0, eq)] = kv.substr(eq + 1);
+        }
         else
             return usage("unknown or incomplete option " + arg);
     }
@@ -311,6 +329,11 @@ int main(int argc, char **argv)
         std::cerr << "anytime_benchmark: " << e.what() << std::endl;
         return 1;
     }
+    problems.erase(std::remove_if(problems.begin(), problems.end(), [&](const Problem &p)
+                                  { return p.label.find(problemFilter) == std::string::npos; }),
+                   problems.end());
+    if (problems.empty())
+        return usage("no problem label contains '" + problemFilter + "'");
 
     std::ostringstream md;
     md << "Time until each planner holds a valid path within 5 % of the best length known, " << runs
@@ -326,7 +349,15 @@ int main(int argc, char **argv)
     std::vector<std::string> verdicts;
     for (const Problem &problem : problems)
     {
-        const std::vector<Config> configs = configsFor(problem);
+        std::vector<Config> configs = configsFor(problem);
+        for (const auto &[key, value] : bgoParams)
+            configs.front().params[key] = value;
+        if (!bgoParams.empty())
+            configs.front().label += " (--bgo-param)";
+        if (oneShotOnly)
+            configs.erase(std::remove_if(configs.begin(), configs.end(),
+                                         [](const Config &c) { return c.kind == Kind::Anytime; }),
+                          configs.end());
         std::vector<std::vector<Run>> results(configs.size());
         for (int r = 0; r < runs; ++r)
         {

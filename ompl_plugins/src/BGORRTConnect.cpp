@@ -1,11 +1,13 @@
 #include "bgonav/ompl_plugins/BGORRTConnect.h"
 
 #include <limits>
+#include <unordered_map>
 #include <stdexcept>
 
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/tools/config/SelfConfig.h>
 
+#include "bgonav/ompl_plugins/ExploredGraph.h"
 #include "bgonav/ompl_plugins/PathPostProcessing.h"
 
 namespace ob = ompl::base;
@@ -27,6 +29,9 @@ bgonav::BGORRTConnect::BGORRTConnect(const ob::SpaceInformationPtr &si)
         },
         [this] { return getAttractionTarget(); });
     params_["attraction_target"].setRangeSuggestion("root,nearest");
+    params_.declareParam<unsigned int>(
+        "graph_neighbors", [this](unsigned int k) { setGraphNeighbors(k); }, [this] { return getGraphNeighbors(); });
+    params_["graph_neighbors"].setRangeSuggestion("0:1:64");
 }
 
 bgonav::BGORRTConnect::~BGORRTConnect()
@@ -330,6 +335,9 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
             path->append(m->state);
 
         const KinematicConstraints kc = position_ ? settings_.constraints() : KinematicConstraints{};
+        // The graph search joins states without the turn test, so it is left out under kinematic constraints.
+        if (graphNeighbors_ > 0 && !kc.any())
+            shortestExploredPath(*path, startMotion, goalMotion, ptc);
         postProcessPath(*path, {settings_.getPrune(), settings_.getTighten(), settings_.getSmooth()}, kc, ptc);
         pdef_->addSolutionPath(path, false, 0., getName());
         solved = true;
@@ -344,6 +352,59 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
     if (solved)
         return ob::PlannerStatus::EXACT_SOLUTION;
     return noGoal ? ob::PlannerStatus::INVALID_GOAL : ob::PlannerStatus::TIMEOUT;
+}
+
+void bgonav::BGORRTConnect::shortestExploredPath(og::PathGeometric &path, const Motion *startMotion,
+                                                 const Motion *goalMotion, const ob::PlannerTerminationCondition &ptc)
+{
+    ExploredGraph graph(si_);
+    std::vector<Motion *> starts, goals;
+    tStart_->list(starts);
+    tGoal_->list(goals);
+    std::unordered_map<const Motion *, std::size_t> index;
+    index.reserve(starts.size() + goals.size());
+    for (const auto *list : {&starts, &goals})
+        for (Motion *m : *list)
+            index.emplace(m, graph.addVertex(m->state));
+    // Tree edges in path order: start tree parent -> child, goal tree child -> parent; and the junction.
+    for (Motion *m : starts)
+        if (m->parent)
+            graph.addKnownEdge(index.at(m->parent), index.at(m));
+    for (Motion *m : goals)
+        if (m->parent)
+            graph.addKnownEdge(index.at(m), index.at(m->parent));
+    graph.addKnownEdge(index.at(startMotion), index.at(goalMotion));
+
+    std::vector<Motion *> neighbours;
+    for (const auto *list : {&starts, &goals})
+        for (Motion *m : *list)
+        {
+            if (ptc)
+                return;
+            for (TreeData *tree : {&tStart_, &tGoal_})
+            {
+                (*tree)->nearestK(m, graphNeighbors_ + 1, neighbours);
+                for (Motion *n : neighbours)
+                    graph.addCandidatePair(index.at(m), index.at(n));
+            }
+        }
+
+    auto rootOf = [](const Motion *m)
+    {
+        while (m->parent)
+            m = m->parent;
+        return m;
+    };
+    std::vector<std::size_t> vertices;
+    if (!graph.shortestValidPath({index.at(rootOf(startMotion))}, {index.at(rootOf(goalMotion))}, vertices, ptc))
+        return;
+    og::PathGeometric shortest(si_);
+    for (std::size_t v : vertices)
+        shortest.append(graph.state(v));
+    OMPL_DEBUG("%s: explored graph %zu vertices, %zu edges, %zu checked (%zu invalid); %g -> %g",
+               getName().c_str(), graph.vertexCount(), graph.edgeCount(), graph.checkedEdges(),
+               graph.refutedEdges(), path.length(), shortest.length());
+    path = shortest;
 }
 
 void bgonav::BGORRTConnect::getPlannerData(ob::PlannerData &data) const

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <ompl/util/Console.h>
@@ -85,17 +86,22 @@ TEST(DeterminismChild, PlanWithSeedFromEnvironment)
     auto si = world.makeSpaceInformation();
     std::ofstream file(out);
     file.precision(17);
-    for (const char *name : {"bgo-rrt", "bgo-rrt-connect"})
+    // bgo-rrt-connect twice: with its trees' own path and with the explored-graph search (graph_neighbors)
+    for (const auto &[name, graph] : {std::pair<const char *, const char *>{"bgo-rrt", nullptr},
+                                      {"bgo-rrt-connect", nullptr},
+                                      {"bgo-rrt-connect", "10"}})
         for (int run = 0; run < 3; ++run)
         {
             auto pdef = std::make_shared<ob::ProblemDefinition>(si);
             pdef->setStartAndGoalStates(stateAt(si, SpaceKind::R2, {0, 0, 0}), stateAt(si, SpaceKind::R2, {85, 30, 0}));
             auto planner = bgonav::allocatePlanner(name, si);
             planner->params().setParam("range", "2");
+            if (graph)
+                ASSERT_TRUE(planner->params().setParam("graph_neighbors", graph));
             planner->setProblemDefinition(pdef);
             ASSERT_EQ(planner->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
             const auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();
-            file << name << ' ' << path->getStateCount();
+            file << name << (graph ? "+graph" : "") << ' ' << path->getStateCount();
             for (const auto *s : const_cast<og::PathGeometric *>(path)->getStates())
             {
                 const P3 p = positionOf(SpaceKind::R2, s);

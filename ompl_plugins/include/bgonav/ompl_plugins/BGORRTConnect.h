@@ -85,6 +85,10 @@ namespace bgonav
         void setAttractionTarget(const std::string &mode) { trySetAttractionTarget(mode); }
         std::string getAttractionTarget() const { return attractToNearest_ ? "nearest" : "root"; }
 
+        /** \brief Neighbours per explored state in the graph searched after the trees connect (0 = off: the
+            path is the trees' own, as in the thesis). See shortestExploredPath(). */
+        void setGraphNeighbors(unsigned int k) { graphNeighbors_ = k; }
+        unsigned int getGraphNeighbors() const { return graphNeighbors_; }
         unsigned long failedExtensions() const { return failedExtensions_; }
 
     protected:
@@ -131,6 +135,11 @@ namespace bgonav
         bool edgeAllowed(const Motion *from, const ompl::base::State *to) const;
         /** \brief Turn at the junction of the two trees (startMotion and goalMotion hold the same state). */
         bool junctionAllowed(const Motion *startMotion, const Motion *goalMotion) const;
+        /** \brief Replaces path (the trees' own, startMotion -> goalMotion the junction) by the shortest path over
+            both trees' states joined to their graphNeighbors_ nearest in each tree (ExploredGraph, lazily
+            checked). Never longer; left unchanged if ptc fires. */
+        void shortestExploredPath(ompl::geometric::PathGeometric &path, const Motion *startMotion,
+                                  const Motion *goalMotion, const ompl::base::PlannerTerminationCondition &ptc);
         /** \brief Attraction target for an extension from nmotion of the given tree (nullptr: none). */
         const ompl::base::State *attractionTarget(const Motion *nmotion, bool startSide) const;
 
@@ -147,6 +156,7 @@ namespace bgonav
         bool startTree_{true};
         std::pair<ompl::base::State *, ompl::base::State *> connectionPoint_{nullptr, nullptr};
         unsigned long failedExtensions_{0};
+        unsigned int graphNeighbors_{0};
         ompl::RNG rng_;
     };
 }  // namespace bgonav
