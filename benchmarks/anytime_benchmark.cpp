@@ -1,6 +1,7 @@
 // Anytime benchmark (issue 4): how long each planner takes until it holds a path within 5 % of the best length
-// known for the problem. BGO-RRT-Connect's first solution (with its own pruning, tightening and B-spline) against
-// OMPL's RRTConnect + PathSimplifier::simplifyMax (time = solve + simplify) at the scenario's range and at OMPL's
+// known for the problem. BGO-RRT-Connect's first solution (with its own pruning, tightening and B-spline), at its
+// defaults and at the large-map setting (graph_neighbors 6, explore_factor 4: more exploration after the first
+// connection and the shortest path over the explored states; see BGORRTConnect.h), against OMPL's RRTConnect + PathSimplifier::simplifyMax (time = solve + simplify) at the scenario's range and at OMPL's
 // automatic range, and against RRT* and BIT*, which run for the whole budget and report every improvement through
 // ProblemDefinition::setIntermediateSolutionCallback (the time of an improvement is taken inside the callback).
 //
@@ -30,7 +31,8 @@
 //   defaults: 50 runs, budget 5 s, seed 1, two problems per Moving AI map. --quick: at most 5 runs and 1 s, one
 //   problem per Moving AI map. --problem: only problems whose label contains TEXT; --one-shot-only: leave out
 //   RRT* and BIT* (which use the whole budget; best known then comes from the references and the one-shot rows);
-//   --bgo-param: a BGO-RRT-Connect parameter over the scenario's (repeatable; the row's label says so). --out writes the markdown fragment (docs/anytime.md; `bgonav reproduce` includes it).
+//   --bgo-param: a parameter of the first BGO-RRT-Connect row over the scenario's (repeatable; the row's label
+//   says so). --out writes the markdown fragment (docs/anytime.md; `bgonav reproduce` includes it).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -65,6 +67,10 @@ namespace
     using anytime::Reference;
     constexpr double kInf = std::numeric_limits<double>::infinity();
     constexpr double kWithin = 1.05;
+    // BGO-RRT-Connect's setting for large maps with many routes (chosen on AcrosstheCape, 10 runs each:
+    // k 4 / f 4 reached 5 % in 5/10, k 6 / f 4 in 9/10 at about 0.9 s, k 10 / f 4 in 9/10 at about 1.2 s).
+    constexpr const char *kLargeMapNeighbors = "6";
+    constexpr const char *kLargeMapExplore = "4";
 
     enum class Kind
     {
@@ -235,7 +241,13 @@ namespace
     std::vector<Config> configsFor(const Problem &problem)
     {
         std::vector<Config> configs{
-            {"BGO-RRT-Connect (first solution)", "bgo-rrt-connect", {}, Kind::FirstSolution, true}};
+            {"BGO-RRT-Connect (first solution)", "bgo-rrt-connect", {}, Kind::FirstSolution, true},
+            {"BGO-RRT-Connect (first solution), graph_neighbors " + std::string(kLargeMapNeighbors) +
+                 ", explore_factor " + kLargeMapExplore,
+             "bgo-rrt-connect",
+             {{"graph_neighbors", kLargeMapNeighbors}, {"explore_factor", kLargeMapExplore}},
+             Kind::FirstSolution,
+             true}};
         const auto range = problem.bgoDefaults.find("range");
         if (range != problem.bgoDefaults.end())
             configs.push_back({"RRTConnect (range " + range->second + ") + simplifyMax",
@@ -248,6 +260,8 @@ namespace
         configs.push_back({"BIT* (OMPL defaults)", "bit-star", {}, Kind::Anytime, false});
         return configs;
     }
+
+    bool isBgo(const Config &config) { return config.planner == "bgo-rrt-connect"; }
 
     int usage(const std::string &error)
     {
@@ -343,8 +357,12 @@ int main(int argc, char **argv)
        << "is timed in OMPL's intermediate-solution callback. Best known = minimum of the feasible references and of "
        << "every valid path any planner returned in this run. \"t5\" = time to within 5 %; the median over "
        << "reaching runs ignores the misses, the median with misses as ∞ counts them (the fairer statistic: a "
-       << "planner that reaches 5 % in few runs cannot look fast). Ratios are planner / BGO-RRT-Connect (> 1: "
-       << "BGO-RRT-Connect faster). Lengths are relative to the best known.\n";
+       << "planner that reaches 5 % in few runs cannot look fast). Ratios are planner / BGO-RRT-Connect at its "
+       << "defaults (first row; > 1: that row faster). BGO-RRT-Connect's second row is its large-map setting, "
+       << "graph_neighbors " << kLargeMapNeighbors << " and explore_factor " << kLargeMapExplore << " (off by "
+       << "default): the trees grow on to " << kLargeMapExplore << "x their size at the first connection and the "
+       << "path is the shortest over the explored states, each joined to its " << kLargeMapNeighbors
+       << " nearest in each tree. Lengths are relative to the best known.\n";
 
     std::vector<std::string> verdicts;
     for (const Problem &problem : problems)
@@ -407,9 +425,6 @@ int main(int argc, char **argv)
         for (const auto &r : results)
             summaries.push_back(summarize(r, best));
         const Summary &bgo = summaries.front();
-        // ahead = strictly lower median time to 5 %; with misses as ∞, two ∞ medians are no lead
-        bool aheadReaching = true, aheadInf = true;
-        std::string behind;
         for (std::size_t c = 0; c < configs.size(); ++c)
         {
             const Summary &s = summaries[c];
@@ -419,25 +434,40 @@ int main(int argc, char **argv)
                << (c ? ratio(s.reachedMedian, bgo.reachedMedian) : "1") << " | "
                << (c ? ratio(s.missesInfMedian, bgo.missesInfMedian) : "1") << " | " << fmt("%.1f", 1e3 * s.firstTime)
                << " | " << fmt("%.3f", s.firstRatio) << " | " << fmt("%.3f", s.finalRatio) << " |\n";
-            if (c == 0)
-                continue;
-            const bool reachingAhead = bgo.reached > 0 && (s.reached == 0 || bgo.reachedMedian < s.reachedMedian);
-            const bool infAhead = std::isfinite(bgo.missesInfMedian) && bgo.missesInfMedian < s.missesInfMedian;
-            aheadReaching = aheadReaching && reachingAhead;
-            aheadInf = aheadInf && infAhead;
-            if (!infAhead)
-                behind += (behind.empty() ? "" : ", ") + configs[c].label +
-                          (std::isinf(s.missesInfMedian) && std::isinf(bgo.missesInfMedian)
-                               ? " (both ∞)"
-                               : " (ratio " + ratio(s.missesInfMedian, bgo.missesInfMedian) + ")");
         }
-        std::ostringstream verdict;
-        verdict << "- " << problem.label
-                << ": misses = ∞: " << (aheadInf ? "**ahead of every OMPL planner**" : "not ahead")
-                << (behind.empty() ? "" : " (not ahead of: " + behind + ")")
-                << "; reaching runs only: " << (aheadReaching ? "ahead" : "not ahead")
-                << "; BGO-RRT-Connect within 5 % in " << bgo.reached << "/" << bgo.runs << " runs.\n";
-        verdicts.push_back(verdict.str());
+        // Each BGO-RRT-Connect row against every OMPL row. Ahead = strictly lower median time to 5 %; with misses
+        // as ∞, two ∞ medians are no lead.
+        for (std::size_t b = 0; b < configs.size(); ++b)
+        {
+            if (!isBgo(configs[b]))
+                continue;
+            const Summary &own = summaries[b];
+            bool aheadReaching = true, aheadInf = true;
+            std::string behind;
+            for (std::size_t c = 0; c < configs.size(); ++c)
+            {
+                if (isBgo(configs[c]))
+                    continue;
+                const Summary &s = summaries[c];
+                const bool reachingAhead =
+                    own.reached > 0 && (s.reached == 0 || own.reachedMedian < s.reachedMedian);
+                const bool infAhead = std::isfinite(own.missesInfMedian) && own.missesInfMedian < s.missesInfMedian;
+                aheadReaching = aheadReaching && reachingAhead;
+                aheadInf = aheadInf && infAhead;
+                if (!infAhead)
+                    behind += (behind.empty() ? "" : ", ") + configs[c].label +
+                              (std::isinf(s.missesInfMedian) && std::isinf(own.missesInfMedian)
+                                   ? " (both ∞)"
+                                   : " (ratio " + ratio(s.missesInfMedian, own.missesInfMedian) + ")");
+            }
+            std::ostringstream verdict;
+            verdict << "- " << problem.label << ", " << configs[b].label
+                    << ": misses = ∞: " << (aheadInf ? "**ahead of every OMPL planner**" : "not ahead")
+                    << (behind.empty() ? "" : " (not ahead of: " + behind + ")")
+                    << "; reaching runs only: " << (aheadReaching ? "ahead" : "not ahead") << "; within 5 % in "
+                    << own.reached << "/" << own.runs << " runs.\n";
+            verdicts.push_back(verdict.str());
+        }
         std::cout << md.str().substr(md.str().rfind("\n### ")) << std::flush;
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

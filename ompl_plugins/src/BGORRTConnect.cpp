@@ -1,5 +1,6 @@
 #include "bgonav/ompl_plugins/BGORRTConnect.h"
 
+#include <cmath>
 #include <limits>
 #include <unordered_map>
 #include <stdexcept>
@@ -32,6 +33,28 @@ bgonav::BGORRTConnect::BGORRTConnect(const ob::SpaceInformationPtr &si)
     params_.declareParam<unsigned int>(
         "graph_neighbors", [this](unsigned int k) { setGraphNeighbors(k); }, [this] { return getGraphNeighbors(); });
     params_["graph_neighbors"].setRangeSuggestion("0:1:64");
+    params_.declareParam<double>(
+        "explore_factor",
+        [this](double factor)
+        {
+            if (!setExploreFactor(factor))
+                throw std::invalid_argument("explore_factor must be a finite value >= 1");
+        },
+        [this] { return getExploreFactor(); });
+    params_["explore_factor"].setRangeSuggestion("1.:.5:16.");
+}
+
+bool bgonav::BGORRTConnect::setExploreFactor(double factor)
+{
+    if (!(factor >= 1.) || !std::isfinite(factor))
+    {
+        OMPL_ERROR("%s: refused explore_factor = %g (expected a finite value >= 1, 1 = stop at the first connection); "
+                   "keeping %g",
+                   getName().c_str(), factor, exploreFactor_);
+        return false;
+    }
+    exploreFactor_ = factor;
+    return true;
 }
 
 bgonav::BGORRTConnect::~BGORRTConnect()
@@ -76,6 +99,10 @@ void bgonav::BGORRTConnect::setup()
                   getName().c_str(), si_->getStateSpace()->getName().c_str());
     }
     settings_.setOwner(getName());
+    if (exploreFactor_ > 1. && graphNeighbors_ == 0)
+        OMPL_WARN("%s: explore_factor = %g has no effect without graph_neighbors > 0 (the path would still be the "
+                  "first connection's)",
+                  getName().c_str(), exploreFactor_);
 }
 
 void bgonav::BGORRTConnect::freeMemory()
@@ -109,7 +136,7 @@ void bgonav::BGORRTConnect::clear()
     startSchedule_.reset();
     goalSchedule_.reset();
     startTree_ = true;
-    connectionPoint_ = {nullptr, nullptr};
+    bridges_.clear();
     failedExtensions_ = 0;
 }
 
@@ -249,6 +276,10 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
     ob::State *rstate = rmotion->state;
     bool solved = false;
     bool noGoal = false;
+    // Connections made by earlier solve() calls stay in the trees (and in the graph); this call's path starts
+    // from its own first one.
+    const std::size_t firstBridge = bridges_.size();
+    std::size_t exploreTarget = 0;
     const double goalBias = settings_.getGoalBias();
 
     while (!ptc)
@@ -323,8 +354,20 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
             startMotion = startMotion->parent;
         else
             goalMotion = goalMotion->parent;
-        connectionPoint_ = std::make_pair(startMotion->state, goalMotion->state);
+        bridges_.emplace_back(startMotion, goalMotion);
+        if (bridges_.size() == firstBridge + 1)
+            exploreTarget = static_cast<std::size_t>(
+                std::ceil(exploreFactor_ * static_cast<double>(tStart_->size() + tGoal_->size())));
+        // With the graph search, states grown after the first connection are more routes to choose from.
+        if (graphNeighbors_ > 0 && tStart_->size() + tGoal_->size() < exploreTarget)
+            continue;
+        break;
+    }
 
+    if (bridges_.size() > firstBridge)
+    {
+        // The path of this call's first connection; the graph search may replace it by a shorter one.
+        const auto [startMotion, goalMotion] = bridges_[firstBridge];
         std::vector<Motion *> startChain;
         for (Motion *m = startMotion; m; m = m->parent)
             startChain.push_back(m);
@@ -341,7 +384,6 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
         postProcessPath(*path, {settings_.getPrune(), settings_.getTighten(), settings_.getSmooth()}, kc, ptc);
         pdef_->addSolutionPath(path, false, 0., getName());
         solved = true;
-        break;
     }
 
     si_->freeState(tgi.xstate);
@@ -373,7 +415,8 @@ void bgonav::BGORRTConnect::shortestExploredPath(og::PathGeometric &path, const 
     for (Motion *m : goals)
         if (m->parent)
             graph.addKnownEdge(index.at(m), index.at(m->parent));
-    graph.addKnownEdge(index.at(startMotion), index.at(goalMotion));
+    for (const auto &[from, to] : bridges_)
+        graph.addKnownEdge(index.at(from), index.at(to));
 
     std::vector<Motion *> neighbours;
     for (const auto *list : {&starts, &goals})
@@ -431,6 +474,6 @@ void bgonav::BGORRTConnect::getPlannerData(ob::PlannerData &data) const
             // Goal-tree edges point toward the goal, i.e. in path order.
             data.addEdge(ob::PlannerDataVertex(m->state, 2), ob::PlannerDataVertex(m->parent->state, 2));
     }
-    if (connectionPoint_.first && connectionPoint_.second)
-        data.addEdge(data.vertexIndex(connectionPoint_.first), data.vertexIndex(connectionPoint_.second));
+    for (const auto &[from, to] : bridges_)
+        data.addEdge(data.vertexIndex(from->state), data.vertexIndex(to->state));
 }

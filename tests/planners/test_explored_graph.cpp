@@ -1,7 +1,9 @@
 // ExploredGraph: the lazy shortest-path search BGO-RRT-Connect runs over its trees' states (graph_neighbors), and
 // the planner's use of it. Paths are audited with the analytic box test of BoxWorldFixture.h.
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <vector>
@@ -150,4 +152,61 @@ TEST(BGORRTConnectGraph, ParameterByStringAndThePathIsNeverLongerThanTheTreesOwn
         shorter += length < treeLength - 1e-6 ? 1 : 0;
     }
     EXPECT_GE(shorter, 6);  // measured: the graph shortens the raw tree path in every run on this map
+}
+
+TEST(BGORRTConnectGraph, ExploreFactorGrowsTheTreesAfterTheFirstConnectionAndRefusesBadValues)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    BoxWorld world(SpaceKind::R2, referenceBoxes(), P3{0, 0, 0}, P3{100, 100, 0});
+    auto si = world.makeSpaceInformation();
+    auto planner = std::make_shared<bgonav::BGORRTConnect>(si);
+    auto &params = planner->params();
+    EXPECT_EQ(planner->getExploreFactor(), 1.);
+    for (const char *bad : {"0.5", "0", "-2"})
+        EXPECT_FALSE(params.setParam("explore_factor", bad)) << bad;
+    // OMPL 1.5.2's string conversion throws for text such as "nan"; the setter itself refuses NaN and infinity
+    EXPECT_FALSE(planner->setExploreFactor(std::nan("")));
+    EXPECT_FALSE(planner->setExploreFactor(std::numeric_limits<double>::infinity()));
+    EXPECT_EQ(planner->getExploreFactor(), 1.);
+    ASSERT_TRUE(params.setParam("range", "2"));
+    ASSERT_TRUE(params.setParam("graph_neighbors", "6"));
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(stateAt(si, SpaceKind::R2, {0, 0, 0}), stateAt(si, SpaceKind::R2, {85, 30, 0}));
+    planner->setProblemDefinition(pdef);
+
+    auto statesAndBridges = [&](const char *factor)
+    {
+        EXPECT_TRUE(params.setParam("explore_factor", factor));
+        std::vector<double> states;
+        int bridged = 0;
+        for (int run = 0; run < 5; ++run)
+        {
+            planner->clear();
+            pdef->clearSolutionPaths();
+            EXPECT_EQ(planner->solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+            std::string why;
+            EXPECT_TRUE(world.pathFree(*pdef->getSolutionPath()->as<og::PathGeometric>(), &why)) << why;
+            ob::PlannerData data(si);
+            planner->getPlannerData(data);
+            states.push_back(data.numVertices());
+            int bridges = 0;
+            for (unsigned int i = 0; i < data.numVertices(); ++i)
+            {
+                std::vector<unsigned int> out;
+                data.getEdges(i, out);
+                for (unsigned int j : out)
+                    bridges += data.getVertex(i).getTag() == 1 && data.getVertex(j).getTag() == 2 ? 1 : 0;
+            }
+            bridged += bridges > 1 ? 1 : 0;
+        }
+        std::sort(states.begin(), states.end());
+        return std::make_pair(states[2], bridged);
+    };
+    const auto [once, bridgedOnce] = statesAndBridges("1");
+    const auto [thrice, bridgedThrice] = statesAndBridges("3");
+    EXPECT_EQ(planner->getExploreFactor(), 3.);
+    EXPECT_EQ(bridgedOnce, 0);  // one connection: the solve stops there
+    EXPECT_EQ(bridgedThrice, 5);  // connected trees go on connecting while they grow
+    // per run at least 3x the states of its first connection; medians of different runs: a margin
+    EXPECT_GT(thrice, 2. * once) << once << " -> " << thrice;
 }

@@ -86,7 +86,7 @@ TEST(DeterminismChild, PlanWithSeedFromEnvironment)
     auto si = world.makeSpaceInformation();
     std::ofstream file(out);
     file.precision(17);
-    // bgo-rrt-connect twice: with its trees' own path and with the explored-graph search (graph_neighbors)
+    // bgo-rrt-connect twice: with its trees' own path and with more exploration and the explored-graph search
     for (const auto &[name, graph] : {std::pair<const char *, const char *>{"bgo-rrt", nullptr},
                                       {"bgo-rrt-connect", nullptr},
                                       {"bgo-rrt-connect", "10"}})
@@ -97,7 +97,10 @@ TEST(DeterminismChild, PlanWithSeedFromEnvironment)
             auto planner = bgonav::allocatePlanner(name, si);
             planner->params().setParam("range", "2");
             if (graph)
+            {
                 ASSERT_TRUE(planner->params().setParam("graph_neighbors", graph));
+                ASSERT_TRUE(planner->params().setParam("explore_factor", "3"));
+            }
             planner->setProblemDefinition(pdef);
             ASSERT_EQ(planner->solve(5.0), ob::PlannerStatus::EXACT_SOLUTION);
             const auto *path = pdef->getSolutionPath()->as<og::PathGeometric>();

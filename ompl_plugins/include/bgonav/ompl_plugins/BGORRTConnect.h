@@ -40,6 +40,15 @@ namespace bgonav
          reversed, `startTree_` is a member, the TreeGrowingInfo side is restored after a TRAPPED connect,
          INVALID_GOAL when no goal state is valid, and no approximate solutions from the goal tree (in fact
          none at all: specs().approximateSolutions is false).
+       - `graph_neighbors` (0 = off, the default: the path is the trees' own, as in the thesis) and `explore_factor`
+         (1 = return at the first connection): an addition for large maps with many routes. The trees' path is
+         one branch of random trees and post-processing only shortens it within its homotopy class (GPPC
+         AcrosstheCape: 1.21x the optimum in the median). With graph_neighbors = k, the path is instead the
+         shortest over both trees' states joined to their k nearest in each tree (ExploredGraph, lazily checked);
+         with explore_factor = f the trees first keep growing to f times their size at the first connection.
+         Measured in benchmarks/anytime_benchmark (docs/anytime.md): on AcrosstheCape k = 10, f = 4 reach 5 % of
+         the optimum in most runs in about 1 s; on small maps the first path is already within 5 % and the graph
+         costs more than it gains, hence off by default.
        - Goals: any GoalSampleableRegion (GoalState, GoalStates, GoalLazySamples); other goals give
          UNRECOGNIZED_GOAL_TYPE, as RRTConnect does.
 
@@ -89,6 +98,12 @@ namespace bgonav
             path is the trees' own, as in the thesis). See shortestExploredPath(). */
         void setGraphNeighbors(unsigned int k) { graphNeighbors_ = k; }
         unsigned int getGraphNeighbors() const { return graphNeighbors_; }
+        /** \brief With graph_neighbors > 0: after the first connection, keep growing both trees (and connecting
+            them) until they hold explore_factor times the states they held then, so that the graph search has
+            more routes to choose from (1 = stop at the first connection). Counted in states, not time, so the
+            same seed gives the same path. Refused (false, OMPL_ERROR, old value kept) below 1 or not finite. */
+        bool setExploreFactor(double factor);
+        double getExploreFactor() const { return exploreFactor_; }
         unsigned long failedExtensions() const { return failedExtensions_; }
 
     protected:
@@ -154,9 +169,12 @@ namespace bgonav
         AttractionSchedule goalSchedule_;
         std::unique_ptr<PositionAccess> position_;
         bool startTree_{true};
-        std::pair<ompl::base::State *, ompl::base::State *> connectionPoint_{nullptr, nullptr};
+        /** \brief Every connection of the trees (start-tree motion, goal-tree motion: a valid motion in path
+            order), in the order found. */
+        std::vector<std::pair<Motion *, Motion *>> bridges_;
         unsigned long failedExtensions_{0};
         unsigned int graphNeighbors_{0};
+        double exploreFactor_{1.};
         ompl::RNG rng_;
     };
 }  // namespace bgonav
