@@ -108,7 +108,7 @@ namespace anytime
         double optimum{0.};
     };
 
-    inline std::vector<ScenLine> largestBucket(const std::string &file, std::size_t count)
+    inline std::vector<ScenLine> largestBucket(const std::string &file, std::size_t count, std::size_t skip = 0)
     {
         std::ifstream in(file);
         if (!in)
@@ -128,15 +128,19 @@ namespace anytime
         const int top =
             std::max_element(lines.begin(), lines.end(), [](auto &a, auto &b) { return a.bucket < b.bucket; })->bucket;
         std::vector<ScenLine> picked;
+        std::size_t seen = 0;
         for (const auto &s : lines)
-            if (s.bucket == top && picked.size() < count)
+            if (s.bucket == top && seen++ >= skip && picked.size() < count)
                 picked.push_back(s);
         return picked;
     }
 
-    /** Moving AI problems of the largest bucket, planning radius 1 mm (see public_maps_benchmark). */
+    /** Moving AI problems of the largest bucket (count of them after the first `skip`), planning radius 1 mm (see
+        public_maps_benchmark). `visibility`: add the visibility-graph references (cell-centre problems only; slow
+        on maps of thousands of boxes). */
     inline std::vector<Problem> movingAiProblems(const std::string &label, const std::string &mapFile,
-                                                 const std::string &scenFile, bool anyAngle, std::size_t count)
+                                                 const std::string &scenFile, bool anyAngle, std::size_t count,
+                                                 std::size_t skip = 0, bool visibility = true)
     {
         const std::string dir = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/";
         const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(dir + mapFile, 1.0);
@@ -150,7 +154,7 @@ namespace anytime
         scenario.grid = grid;
         auto world = worldOf(scenario);
         std::vector<Problem> problems;
-        for (const ScenLine &s : largestBucket(dir + scenFile, count))
+        for (const ScenLine &s : largestBucket(dir + scenFile, count, skip))
         {
             Problem p;
             std::ostringstream name;
@@ -177,7 +181,8 @@ namespace anytime
             const Eigen::Vector2d b = bgonav::movingAiCellCenter(grid, s.gx, s.gy);
             p.start = {a.x(), a.y(), 0.};
             p.goal = {b.x(), b.y(), 0.};
-            addVisibilityReferences(p, false);
+            if (visibility)
+                addVisibilityReferences(p, false);
             p.references.push_back({lengthText("octile optimum (8-connected cell centres; upper bound):", s.optimum),
                                     s.optimum, true, false});
             problems.push_back(p);

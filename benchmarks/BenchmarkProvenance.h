@@ -12,6 +12,8 @@
 #include <string>
 #include <thread>
 
+#include "bgonav/harness/GitDescribe.h"
+
 namespace bgonav::benchmark
 {
     /** The program's base name and its arguments as typed (single-quoted where the shell would need it). */
@@ -34,17 +36,7 @@ namespace bgonav::benchmark
     /** git describe of the source tree the program was built from; "-dirty" when it had uncommitted changes. */
     inline std::string sourceCommit()
     {
-        const std::string command = "git -C '" BGONAV_SOURCE_DIR "' describe --always --dirty --abbrev=7 2>/dev/null";
-        FILE *pipe = ::popen(command.c_str(), "r");
-        if (!pipe)
-            return "unknown";
-        char buffer[128] = {0};
-        std::string out;
-        while (std::fgets(buffer, sizeof buffer, pipe))
-            out += buffer;
-        ::pclose(pipe);
-        while (!out.empty() && (out.back() == '\n' || out.back() == ' '))
-            out.pop_back();
+        const std::string out = bgonav::gitDescribe(BGONAV_SOURCE_DIR);
         return out.empty() ? "unknown" : out;
     }
 

@@ -1,7 +1,8 @@
 // Anytime benchmark (issue 4): how long each planner takes until it holds a path within 5 % of the best length
 // known for the problem. BGO-RRT-Connect's first solution (with its own pruning, tightening and B-spline), at its
 // defaults and at the large-map setting (graph_neighbors 6, explore_factor 4: more exploration after the first
-// connection and the shortest path over the explored states; see BGORRTConnect.h), against OMPL's RRTConnect + PathSimplifier::simplifyMax (time = solve + simplify) at the scenario's range and at OMPL's
+// connection and the shortest path over the explored states; see BGORRTConnect.h), against OMPL's RRTConnect +
+// PathSimplifier::simplifyMax (time = solve + simplify) at the scenario's range and at OMPL's
 // automatic range, and against RRT* and BIT*, which run for the whole budget and report every improvement through
 // ProblemDefinition::setIntermediateSolutionCallback (the time of an improvement is taken inside the callback).
 //
@@ -27,11 +28,13 @@
 // use the whole budget); the one-shot planners get the budget as their time limit.
 //
 // usage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--problem TEXT] [--one-shot-only]
-//                          [--bgo-param KEY=VALUE]... [--out FILE.md]
+//                          [--held-out] [--bgo-param KEY=VALUE]... [--out FILE.md]
 //   defaults: 50 runs, budget 5 s, seed 1, two problems per Moving AI map. --quick: at most 5 runs and 1 s, one
 //   problem per Moving AI map. --problem: only problems whose label contains TEXT; --one-shot-only: leave out
 //   RRT* and BIT* (which use the whole budget; best known then comes from the references and the one-shot rows);
-//   --bgo-param: a parameter of the first BGO-RRT-Connect row over the scenario's (repeatable; the row's label
+//   --held-out: instead, problems the large-map setting was not chosen on (the third AcrosstheCape query of the
+//   largest bucket, two of arena2's and two of AR0011SR's largest bucket); --bgo-param: a parameter of the first BGO-RRT-Connect row over the
+//   scenario's (repeatable; the row's label
 //   says so). --out writes the markdown fragment (docs/anytime.md; `bgonav reproduce` includes it).
 #include <algorithm>
 #include <chrono>
@@ -267,7 +270,7 @@ namespace
     {
         std::cerr << "anytime_benchmark: " << error
                   << "\nusage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--problem TEXT] "
-                     "[--one-shot-only] [--bgo-param KEY=VALUE]... [--out FILE.md]\n";
+                     "[--one-shot-only] [--held-out] [--bgo-param KEY=VALUE]... [--out FILE.md]\n";
         return 2;
     }
 } // namespace
@@ -279,7 +282,7 @@ int main(int argc, char **argv)
     std::uint32_t seed = 1;
     bool quick = false;
     std::string outFile, problemFilter;
-    bool oneShotOnly = false;
+    bool oneShotOnly = false, heldOut = false;
     bgonav::ParamMap bgoParams;
     for (int i = 1; i < argc; ++i)
     {
@@ -299,6 +302,8 @@ int main(int argc, char **argv)
             problemFilter = argv[++i];
         else if (arg == "--one-shot-only")
             oneShotOnly = true;
+        else if (arg == "--held-out")
+            heldOut = true;
         else if (arg == "--bgo-param" && hasValue)
         {
             const std::string kv = argv[++i];
@@ -328,15 +333,34 @@ int main(int argc, char **argv)
     std::vector<Problem> problems;
     try
     {
-        problems.push_back(anytime::thesisProblem("t1_narrow_corridor.yaml", "T1"));
-        problems.push_back(anytime::thesisProblem("t2_complex_obstacles.yaml", "T2"));
-        problems.push_back(anytime::thesisProblem("t3_bidirectional.yaml", "T3"));
-        const std::size_t perMap = quick ? 1 : 2;
-        for (auto &p : anytime::movingAiProblems("den312d", "dao/den312d.map", "dao/den312d.map.scen", false, perMap))
-            problems.push_back(p);
-        for (auto &p : anytime::movingAiProblems("AcrosstheCape any-angle", "sc1/AcrosstheCape.map",
-                                                 "anyangle/AcrosstheCape.map.scen", true, perMap))
-            problems.push_back(p);
+        if (heldOut)
+        {
+            // Problems the large-map setting was not chosen on: the third (last) AcrosstheCape query of the largest
+            // bucket and two other large maps (octile optimum as the reference there, an upper bound; their
+            // visibility graphs are too slow to build).
+            for (auto &p : anytime::movingAiProblems("AcrosstheCape any-angle (held out)", "sc1/AcrosstheCape.map",
+                                                     "anyangle/AcrosstheCape.map.scen", true, 1, 2))
+                problems.push_back(p);
+            for (auto &p : anytime::movingAiProblems("arena2 (held out)", "dao/arena2.map", "dao/arena2.map.scen",
+                                                     false, 2, 0, false))
+                problems.push_back(p);
+            for (auto &p : anytime::movingAiProblems("AR0011SR (held out)", "bg512/AR0011SR.map",
+                                                     "bg512/AR0011SR.map.scen", false, 2, 0, false))
+                problems.push_back(p);
+        }
+        else
+        {
+            problems.push_back(anytime::thesisProblem("t1_narrow_corridor.yaml", "T1"));
+            problems.push_back(anytime::thesisProblem("t2_complex_obstacles.yaml", "T2"));
+            problems.push_back(anytime::thesisProblem("t3_bidirectional.yaml", "T3"));
+            const std::size_t perMap = quick ? 1 : 2;
+            for (auto &p :
+                 anytime::movingAiProblems("den312d", "dao/den312d.map", "dao/den312d.map.scen", false, perMap))
+                problems.push_back(p);
+            for (auto &p : anytime::movingAiProblems("AcrosstheCape any-angle", "sc1/AcrosstheCape.map",
+                                                     "anyangle/AcrosstheCape.map.scen", true, perMap))
+                problems.push_back(p);
+        }
     }
     catch (const std::exception &e)
     {

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bgonav/harness/Commands.h"
+#include "bgonav/harness/GitDescribe.h"
 #include "bgonav/harness/Reproduce.h"
 #include "bgonav/world/Errors.h"
 
@@ -48,20 +49,9 @@ namespace bgonav::reproduce
         }
 
         /** git describe of the tree the maps come from; empty when git or the repository is not there. */
-        std::string gitDescribe(const std::string &mapsDir)
+        std::string mapsCommit(const std::string &mapsDir)
         {
-            const std::string command =
-                "git -C '" + fs::absolute(mapsDir).string() + "' describe --always --dirty --abbrev=7 2>/dev/null";
-            FILE *pipe = ::popen(command.c_str(), "r");
-            if (!pipe)
-                return "";
-            char buffer[128] = {0};
-            std::string out;
-            while (std::fgets(buffer, sizeof buffer, pipe))
-                out += buffer;
-            ::pclose(pipe);
-            while (!out.empty() && (out.back() == '\n' || out.back() == ' '))
-                out.pop_back();
+            std::string out = gitDescribe(fs::absolute(mapsDir).string());
             if (out.size() > 8 && out.compare(out.size() - 6, 6, "-dirty") == 0)
                 out += " (the tree had uncommitted changes)";
             return out;
@@ -139,7 +129,7 @@ namespace bgonav::reproduce
         RunInfo info;
         info.date = utcNow();
         info.machine = std::to_string(std::thread::hardware_concurrency()) + " logical CPUs (nproc), " + cpuModel();
-        info.commit = gitDescribe(options.mapsDir);
+        info.commit = mapsCommit(options.mapsDir);
         info.loadBefore = firstLine("/proc/loadavg");
 
         std::vector<Table> tables = thesisTables();

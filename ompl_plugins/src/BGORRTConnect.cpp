@@ -280,6 +280,11 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
     // from its own first one.
     const std::size_t firstBridge = bridges_.size();
     std::size_t exploreTarget = 0;
+    std::shared_ptr<og::PathGeometric> firstPath;
+    const KinematicConstraints kc = position_ ? settings_.constraints() : KinematicConstraints{};
+    const PostProcessingSteps steps{settings_.getPrune(), settings_.getTighten(), settings_.getSmooth()};
+    // The graph search joins states without the turn test, so it is left out under kinematic constraints.
+    const bool useGraph = graphNeighbors_ > 0 && !kc.any();
     const double goalBias = settings_.getGoalBias();
 
     while (!ptc)
@@ -356,10 +361,21 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
             goalMotion = goalMotion->parent;
         bridges_.emplace_back(startMotion, goalMotion);
         if (bridges_.size() == firstBridge + 1)
+        {
             exploreTarget = static_cast<std::size_t>(
                 std::ceil(exploreFactor_ * static_cast<double>(tStart_->size() + tGoal_->size())));
+            if (useGraph && tStart_->size() + tGoal_->size() < exploreTarget)
+            {
+                // The first connection's path is a solution already: a budget that runs out while the trees
+                // explore still returns it, processed.
+                firstPath = treePath(startMotion, goalMotion);
+                postProcessPath(*firstPath, steps, kc, ptc);
+                pdef_->addSolutionPath(firstPath, false, 0., getName());
+                solved = true;
+            }
+        }
         // With the graph search, states grown after the first connection are more routes to choose from.
-        if (graphNeighbors_ > 0 && tStart_->size() + tGoal_->size() < exploreTarget)
+        if (useGraph && tStart_->size() + tGoal_->size() < exploreTarget)
             continue;
         break;
     }
@@ -368,22 +384,20 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
     {
         // The path of this call's first connection; the graph search may replace it by a shorter one.
         const auto [startMotion, goalMotion] = bridges_[firstBridge];
-        std::vector<Motion *> startChain;
-        for (Motion *m = startMotion; m; m = m->parent)
-            startChain.push_back(m);
-        auto path = std::make_shared<og::PathGeometric>(si_);
-        for (auto it = startChain.rbegin(); it != startChain.rend(); ++it)
-            path->append((*it)->state);
-        for (Motion *m = goalMotion; m; m = m->parent)
-            path->append(m->state);
-
-        const KinematicConstraints kc = position_ ? settings_.constraints() : KinematicConstraints{};
-        // The graph search joins states without the turn test, so it is left out under kinematic constraints.
-        if (graphNeighbors_ > 0 && !kc.any())
-            shortestExploredPath(*path, startMotion, goalMotion, ptc);
-        postProcessPath(*path, {settings_.getPrune(), settings_.getTighten(), settings_.getSmooth()}, kc, ptc);
-        pdef_->addSolutionPath(path, false, 0., getName());
-        solved = true;
+        auto path = treePath(startMotion, goalMotion);
+        const bool graphed = useGraph && shortestExploredPath(*path, startMotion, goalMotion, ptc);
+        if (!firstPath)
+        {
+            postProcessPath(*path, steps, kc, ptc);
+            pdef_->addSolutionPath(path, false, 0., getName());
+            solved = true;
+        }
+        else if (graphed)
+        {
+            postProcessPath(*path, steps, kc, ptc);
+            if (path->length() < firstPath->length())
+                pdef_->addSolutionPath(path, false, 0., getName());
+        }
     }
 
     si_->freeState(tgi.xstate);
@@ -396,7 +410,21 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
     return noGoal ? ob::PlannerStatus::INVALID_GOAL : ob::PlannerStatus::TIMEOUT;
 }
 
-void bgonav::BGORRTConnect::shortestExploredPath(og::PathGeometric &path, const Motion *startMotion,
+std::shared_ptr<og::PathGeometric> bgonav::BGORRTConnect::treePath(const Motion *startMotion,
+                                                                  const Motion *goalMotion) const
+{
+    std::vector<const Motion *> startChain;
+    for (const Motion *m = startMotion; m; m = m->parent)
+        startChain.push_back(m);
+    auto path = std::make_shared<og::PathGeometric>(si_);
+    for (auto it = startChain.rbegin(); it != startChain.rend(); ++it)
+        path->append((*it)->state);
+    for (const Motion *m = goalMotion; m; m = m->parent)
+        path->append(m->state);
+    return path;
+}
+
+bool bgonav::BGORRTConnect::shortestExploredPath(og::PathGeometric &path, const Motion *startMotion,
                                                  const Motion *goalMotion, const ob::PlannerTerminationCondition &ptc)
 {
     ExploredGraph graph(si_);
@@ -423,7 +451,7 @@ void bgonav::BGORRTConnect::shortestExploredPath(og::PathGeometric &path, const 
         for (Motion *m : *list)
         {
             if (ptc)
-                return;
+                return false;
             for (TreeData *tree : {&tStart_, &tGoal_})
             {
                 (*tree)->nearestK(m, graphNeighbors_ + 1, neighbours);
@@ -440,7 +468,7 @@ void bgonav::BGORRTConnect::shortestExploredPath(og::PathGeometric &path, const 
     };
     std::vector<std::size_t> vertices;
     if (!graph.shortestValidPath({index.at(rootOf(startMotion))}, {index.at(rootOf(goalMotion))}, vertices, ptc))
-        return;
+        return false;
     og::PathGeometric shortest(si_);
     for (std::size_t v : vertices)
         shortest.append(graph.state(v));
@@ -448,6 +476,7 @@ void bgonav::BGORRTConnect::shortestExploredPath(og::PathGeometric &path, const 
                getName().c_str(), graph.vertexCount(), graph.edgeCount(), graph.checkedEdges(),
                graph.refutedEdges(), path.length(), shortest.length());
     path = shortest;
+    return true;
 }
 
 void bgonav::BGORRTConnect::getPlannerData(ob::PlannerData &data) const

@@ -210,3 +210,26 @@ TEST(BGORRTConnectGraph, ExploreFactorGrowsTheTreesAfterTheFirstConnectionAndRef
     // per run at least 3x the states of its first connection; medians of different runs: a margin
     EXPECT_GT(thrice, 2. * once) << once << " -> " << thrice;
 }
+
+TEST(BGORRTConnectGraph, ATimeLimitThatEndsTheExplorationStillReturnsTheFirstConnectionsProcessedPath)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    BoxWorld world(SpaceKind::R2, referenceBoxes(), P3{0, 0, 0}, P3{100, 100, 0});
+    auto si = world.makeSpaceInformation();
+    auto planner = std::make_shared<bgonav::BGORRTConnect>(si);
+    auto &params = planner->params();
+    ASSERT_TRUE(params.setParam("range", "2"));
+    ASSERT_TRUE(params.setParam("graph_neighbors", "6"));
+    ASSERT_TRUE(params.setParam("explore_factor", "100000"));  // never reached: the time limit ends the search
+    ASSERT_TRUE(params.setParam("smooth", "false"));  // so that a pruned path is recognisable by its few vertices
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(stateAt(si, SpaceKind::R2, {0, 0, 0}), stateAt(si, SpaceKind::R2, {85, 30, 0}));
+    planner->setProblemDefinition(pdef);
+    ASSERT_EQ(planner->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const og::PathGeometric path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+    std::string why;
+    EXPECT_TRUE(world.pathFree(path, &why)) << why;
+    // a raw branch at range 2 over about 100 m has more than 45 vertices; pruned and tightened, a handful
+    EXPECT_LT(path.getStateCount(), 25u);
+    EXPECT_LT(dist(positionOf(SpaceKind::R2, path.getState(path.getStateCount() - 1)), P3{85, 30, 0}), 1e-9);
+}

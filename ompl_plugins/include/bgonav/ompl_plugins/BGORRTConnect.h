@@ -101,7 +101,9 @@ namespace bgonav
         /** \brief With graph_neighbors > 0: after the first connection, keep growing both trees (and connecting
             them) until they hold explore_factor times the states they held then, so that the graph search has
             more routes to choose from (1 = stop at the first connection). Counted in states, not time, so the
-            same seed gives the same path. Refused (false, OMPL_ERROR, old value kept) below 1 or not finite. */
+            same seed gives the same path. The first connection's processed path is added to the problem
+            definition before the exploration and the graph's only if shorter, so a time limit that ends the
+            exploration still leaves a processed path. Refused (false, OMPL_ERROR, old value kept) below 1 or not finite. */
         bool setExploreFactor(double factor);
         double getExploreFactor() const { return exploreFactor_; }
         unsigned long failedExtensions() const { return failedExtensions_; }
@@ -152,9 +154,12 @@ namespace bgonav
         bool junctionAllowed(const Motion *startMotion, const Motion *goalMotion) const;
         /** \brief Replaces path (the trees' own, startMotion -> goalMotion the junction) by the shortest path over
             both trees' states joined to their graphNeighbors_ nearest in each tree (ExploredGraph, lazily
-            checked). Never longer; left unchanged if ptc fires. */
-        void shortestExploredPath(ompl::geometric::PathGeometric &path, const Motion *startMotion,
+            checked). Never longer; left unchanged (false) if ptc fires. */
+        bool shortestExploredPath(ompl::geometric::PathGeometric &path, const Motion *startMotion,
                                   const Motion *goalMotion, const ompl::base::PlannerTerminationCondition &ptc);
+        /** \brief The trees' own path through the connection startMotion -> goalMotion (same state kept once). */
+        std::shared_ptr<ompl::geometric::PathGeometric> treePath(const Motion *startMotion,
+                                                                 const Motion *goalMotion) const;
         /** \brief Attraction target for an extension from nmotion of the given tree (nullptr: none). */
         const ompl::base::State *attractionTarget(const Motion *nmotion, bool startSide) const;
 
