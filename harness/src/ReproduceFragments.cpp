@@ -35,6 +35,8 @@ namespace bgonav::reproduce
              "scaling_benchmark --out " + dir + "/scaling.md"},
             {"anytime.md", "Anytime: time to a path near the best known length",
              "anytime_benchmark --out " + dir + "/anytime.md"},
+            {"anytime_heldout.md", "Anytime on held-out problems: the large-map setting where it was not chosen",
+             "anytime_benchmark --held-out --runs 20 --out " + dir + "/anytime_heldout.md"},
         };
     }
 
