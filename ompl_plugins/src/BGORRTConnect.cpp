@@ -361,23 +361,20 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
             goalMotion = goalMotion->parent;
         bridges_.emplace_back(startMotion, goalMotion);
         if (bridges_.size() == firstBridge + 1)
-        {
             exploreTarget = static_cast<std::size_t>(
                 std::ceil(exploreFactor_ * static_cast<double>(tStart_->size() + tGoal_->size())));
-            if (useGraph && tStart_->size() + tGoal_->size() < exploreTarget)
-            {
-                // The first connection's path is a solution already: a budget that runs out while the trees
-                // explore still returns it, processed.
-                firstPath = treePath(startMotion, goalMotion);
-                postProcessPath(*firstPath, steps, kc, ptc);
-                pdef_->addSolutionPath(firstPath, false, 0., getName());
-                solved = true;
-            }
-        }
         // With the graph search, states grown after the first connection are more routes to choose from.
-        if (useGraph && tStart_->size() + tGoal_->size() < exploreTarget)
-            continue;
-        break;
+        if (!useGraph || tStart_->size() + tGoal_->size() >= exploreTarget)
+            break;
+        if (!firstPath)
+        {
+            // The first connection's path is a solution already: a budget that runs out while the trees
+            // explore still returns it, processed.
+            firstPath = treePath(startMotion, goalMotion);
+            postProcessPath(*firstPath, steps, kc, ptc);
+            pdef_->addSolutionPath(firstPath, false, 0., getName());
+            solved = true;
+        }
     }
 
     if (bridges_.size() > firstBridge)

@@ -106,20 +106,26 @@ bgonav::WorldMotionValidator::WorldMotionValidator(const ob::SpaceInformationPtr
     checkArguments(si, world_, radius_, "bgonav::WorldMotionValidator");
 }
 
+namespace
+{
+    /** The validity checker of si when it is a WorldValidityChecker on `world` at `radius`, else null. */
+    const bgonav::WorldValidityChecker *checkerOnWorld(const ob::SpaceInformation &si, const bgonav::World &world,
+                                                       double radius)
+    {
+        const auto *checker = dynamic_cast<const bgonav::WorldValidityChecker *>(si.getStateValidityChecker().get());
+        return checker && &checker->world() == &world && checker->radius() == radius ? checker : nullptr;
+    }
+}  // namespace
+
 bool bgonav::WorldMotionValidator::endStateValid(const ob::State *s2) const
 {
-    const auto *checker = dynamic_cast<const WorldValidityChecker *>(si_->getStateValidityChecker().get());
-    if (checker && &checker->world() == world_.get() && checker->radius() == radius_)
-        return si_->satisfiesBounds(s2);
-    return si_->isValid(s2);
+    return checkerOnWorld(*si_, *world_, radius_) ? si_->satisfiesBounds(s2) : si_->isValid(s2);
 }
 
 bool bgonav::exactWorldValidation(const ob::SpaceInformation &si)
 {
-    const auto *checker = dynamic_cast<const WorldValidityChecker *>(si.getStateValidityChecker().get());
     const auto *validator = dynamic_cast<const WorldMotionValidator *>(si.getMotionValidator().get());
-    return checker && validator && &checker->world() == &validator->world() &&
-           checker->radius() == validator->radius();
+    return validator && checkerOnWorld(si, validator->world(), validator->radius());
 }
 
 bool bgonav::WorldMotionValidator::checkMotion(const ob::State *s1, const ob::State *s2) const

@@ -42,6 +42,21 @@ namespace
             sum += path.getSpaceInformation()->distance(path.getState(i - 1), path.getState(i));
         return sum;
     }
+
+    /** BGO-RRT-Connect on the reference map from (0, 0) to (85, 30), with its problem definition set. */
+    struct ReferenceConnect
+    {
+        BoxWorld world{SpaceKind::R2, referenceBoxes(), P3{0, 0, 0}, P3{100, 100, 0}};
+        ob::SpaceInformationPtr si{world.makeSpaceInformation()};
+        std::shared_ptr<bgonav::BGORRTConnect> planner{std::make_shared<bgonav::BGORRTConnect>(si)};
+        ob::ProblemDefinitionPtr pdef{std::make_shared<ob::ProblemDefinition>(si)};
+        ReferenceConnect()
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            pdef->setStartAndGoalStates(stateAt(si, SpaceKind::R2, {0, 0, 0}), stateAt(si, SpaceKind::R2, {85, 30, 0}));
+            planner->setProblemDefinition(pdef);
+        }
+    };
 }  // namespace
 
 TEST(ExploredGraph, FindsTheShortestValidPathCheckingOnlyWhatItPops)
@@ -100,10 +115,11 @@ TEST(ExploredGraph, FallsBackOnKnownEdgesAndReportsNoPathOrTermination)
 
 TEST(BGORRTConnectGraph, ParameterByStringAndThePathIsNeverLongerThanTheTreesOwnAndValid)
 {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    BoxWorld world(SpaceKind::R2, referenceBoxes(), P3{0, 0, 0}, P3{100, 100, 0});
-    auto si = world.makeSpaceInformation();
-    auto planner = std::make_shared<bgonav::BGORRTConnect>(si);
+    ReferenceConnect r;
+    const BoxWorld &world = r.world;
+    const ob::SpaceInformationPtr &si = r.si;
+    const auto &planner = r.planner;
+    const ob::ProblemDefinitionPtr &pdef = r.pdef;
     EXPECT_EQ(planner->getGraphNeighbors(), 0u);  // off by default: the thesis's path
     ASSERT_TRUE(planner->params().setParam("graph_neighbors", "8"));
     EXPECT_EQ(planner->getGraphNeighbors(), 8u);
@@ -111,9 +127,6 @@ TEST(BGORRTConnectGraph, ParameterByStringAndThePathIsNeverLongerThanTheTreesOwn
     // Without post-processing the returned path is the graph's, to compare with the trees' own path.
     ASSERT_TRUE(planner->params().setParam("prune", "false"));
     ASSERT_TRUE(planner->params().setParam("smooth", "false"));
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    pdef->setStartAndGoalStates(stateAt(si, SpaceKind::R2, {0, 0, 0}), stateAt(si, SpaceKind::R2, {85, 30, 0}));
-    planner->setProblemDefinition(pdef);
     int shorter = 0;
     for (int run = 0; run < 8; ++run)
     {
@@ -156,10 +169,11 @@ TEST(BGORRTConnectGraph, ParameterByStringAndThePathIsNeverLongerThanTheTreesOwn
 
 TEST(BGORRTConnectGraph, ExploreFactorGrowsTheTreesAfterTheFirstConnectionAndRefusesBadValues)
 {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    BoxWorld world(SpaceKind::R2, referenceBoxes(), P3{0, 0, 0}, P3{100, 100, 0});
-    auto si = world.makeSpaceInformation();
-    auto planner = std::make_shared<bgonav::BGORRTConnect>(si);
+    ReferenceConnect r;
+    const BoxWorld &world = r.world;
+    const ob::SpaceInformationPtr &si = r.si;
+    const auto &planner = r.planner;
+    const ob::ProblemDefinitionPtr &pdef = r.pdef;
     auto &params = planner->params();
     EXPECT_EQ(planner->getExploreFactor(), 1.);
     for (const char *bad : {"0.5", "0", "-2"})
@@ -170,9 +184,6 @@ TEST(BGORRTConnectGraph, ExploreFactorGrowsTheTreesAfterTheFirstConnectionAndRef
     EXPECT_EQ(planner->getExploreFactor(), 1.);
     ASSERT_TRUE(params.setParam("range", "2"));
     ASSERT_TRUE(params.setParam("graph_neighbors", "6"));
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    pdef->setStartAndGoalStates(stateAt(si, SpaceKind::R2, {0, 0, 0}), stateAt(si, SpaceKind::R2, {85, 30, 0}));
-    planner->setProblemDefinition(pdef);
 
     auto statesAndBridges = [&](const char *factor)
     {
@@ -213,18 +224,15 @@ TEST(BGORRTConnectGraph, ExploreFactorGrowsTheTreesAfterTheFirstConnectionAndRef
 
 TEST(BGORRTConnectGraph, ATimeLimitThatEndsTheExplorationStillReturnsTheFirstConnectionsProcessedPath)
 {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    BoxWorld world(SpaceKind::R2, referenceBoxes(), P3{0, 0, 0}, P3{100, 100, 0});
-    auto si = world.makeSpaceInformation();
-    auto planner = std::make_shared<bgonav::BGORRTConnect>(si);
+    ReferenceConnect r;
+    const BoxWorld &world = r.world;
+    const auto &planner = r.planner;
+    const ob::ProblemDefinitionPtr &pdef = r.pdef;
     auto &params = planner->params();
     ASSERT_TRUE(params.setParam("range", "2"));
     ASSERT_TRUE(params.setParam("graph_neighbors", "6"));
     ASSERT_TRUE(params.setParam("explore_factor", "100000"));  // never reached: the time limit ends the search
     ASSERT_TRUE(params.setParam("smooth", "false"));  // so that a pruned path is recognisable by its few vertices
-    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-    pdef->setStartAndGoalStates(stateAt(si, SpaceKind::R2, {0, 0, 0}), stateAt(si, SpaceKind::R2, {85, 30, 0}));
-    planner->setProblemDefinition(pdef);
     ASSERT_EQ(planner->solve(1.0), ob::PlannerStatus::EXACT_SOLUTION);
     const og::PathGeometric path = *pdef->getSolutionPath()->as<og::PathGeometric>();
     std::string why;
