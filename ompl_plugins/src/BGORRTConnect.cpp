@@ -10,6 +10,7 @@
 
 #include "bgonav/ompl_plugins/ExploredGraph.h"
 #include "bgonav/ompl_plugins/PathPostProcessing.h"
+#include "bgonav/ompl_plugins/WorldValidity.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -223,9 +224,10 @@ bgonav::BGORRTConnect::GrowState bgonav::BGORRTConnect::growTree(TreeData &tree,
         return TRAPPED;
     if (!si_->satisfiesBounds(dstate) || !edgeAllowed(nmotion, dstate))
         return TRAPPED;
-    // Check motions in path order: start tree n -> x, goal tree x -> n.
+    // Check motions in path order: start tree n -> x, goal tree x -> n. A motion validator may assume its first
+    // state valid, so x is checked on its own, unless the exact world validator's swept check already covers it.
     const bool valid = tgi.start ? si_->checkMotion(nmotion->state, dstate)
-                                 : si_->isValid(dstate) && si_->checkMotion(dstate, nmotion->state);
+                                 : (exactValidation_ || si_->isValid(dstate)) && si_->checkMotion(dstate, nmotion->state);
     if (!valid)
         return TRAPPED;
     auto *motion = new Motion(si_);
@@ -266,6 +268,7 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
     }
     if (!sampler_)
         sampler_ = si_->allocStateSampler();
+    exactValidation_ = exactWorldValidation(*si_);
     startSchedule_.setDecay(settings_.getAttractionDecay());
     goalSchedule_.setDecay(settings_.getAttractionDecay());
     OMPL_INFORM("%s: Starting planning with %d states already in datastructure", getName().c_str(),

@@ -173,6 +173,51 @@ TEST(WorldGeometry, RandomQueriesAgreeWithAnalyticReference)
     }
 }
 
+// Long motions across a map of many unit cells (a Moving AI map's shape): the swept check culls the AABB tree
+// by the segment itself, and must still find every box within the radius, grazing ones included.
+TEST(WorldGeometry, LongMotionsAcrossAGridMapAgreeWithAnalyticReference)
+{
+    std::mt19937_64 rng(11);
+    std::bernoulli_distribution blocked(0.25);
+    std::vector<Box> boxes;
+    for (int x = 0; x < 48; ++x)
+        for (int y = 0; y < 48; ++y)
+            if (blocked(rng))
+                boxes.push_back(box2(x, y, x + 1, y + 1));
+    const World w(2, box2(0, 0, 48, 48), boxes);
+    std::uniform_real_distribution<double> coord(0.0, 48.0), radius(0.0, 0.4);
+    int checked = 0, free = 0;
+    for (int t = 0; t < 1500; ++t)
+    {
+        const Eigen::Vector3d a = p2(coord(rng), coord(rng));
+        Eigen::Vector3d b = p2(coord(rng), coord(rng));
+        if (t % 4 == 0)
+            b.y() = a.y();
+        // Short motions are mostly free and long ones mostly blocked; both answers need enough cases.
+        if (t % 2 == 0)
+            b = a + (b - a) * 0.1;
+        const double r = t % 3 == 0 ? 1e-3 : radius(rng);
+        const double exact = test::segmentBoxesDistance(a, b, boxes, 2);
+        if (std::abs(exact - r) < 1e-7)
+            continue;
+        ++checked;
+        free += exact > r;
+        ASSERT_EQ(w.isSegmentFree(a, b, r), exact > r) << "t " << t << " distance " << exact << " radius " << r;
+    }
+    EXPECT_GT(checked, 1450);
+    EXPECT_GT(free, 150);
+    EXPECT_LT(free, checked - 150);
+
+    // Grazing exactly at the radius (binary-exact values): touching counts as collision, a hair less is free.
+    const World one(2, box2(0, 0, 48, 48), {box2(20, 20, 21, 21)});
+    EXPECT_FALSE(one.isSegmentFree(p2(0, 21.5), p2(48, 21.5), 0.5));
+    EXPECT_TRUE(one.isSegmentFree(p2(0, 21.5), p2(48, 21.5), 0.5 - 1e-9));
+    EXPECT_FALSE(one.isSegmentFree(p2(21.25, 0), p2(21.25, 48), 0.25));
+    // Past the corner (21, 21) along the diagonal x + y = 43: the distance is sqrt(0.5) from the corner.
+    EXPECT_FALSE(one.isSegmentFree(p2(43, 0), p2(0, 43), std::sqrt(0.5) + 1e-9));
+    EXPECT_TRUE(one.isSegmentFree(p2(43, 0), p2(0, 43), std::sqrt(0.5) - 1e-9));
+}
+
 TEST(WorldGeometry, ConcurrentQueriesGiveTheSerialAnswers)
 {
     std::mt19937_64 rng(7);

@@ -22,9 +22,7 @@ namespace bgonav
     namespace
     {
         /** \brief A query object that lives on the caller's stack. Its geometry is borrowed through an
-            aliasing shared_ptr (no allocation, no ownership), and its world AABB can be set tightly:
-            FCL's own AABB of a rotated shape is the cube around its bounding sphere, which for a long
-            diagonal capsule would pull in many boxes the capsule never approaches. */
+            aliasing shared_ptr (no allocation, no ownership). */
         class StackQueryObject : public fcl::CollisionObjectd
         {
         public:
@@ -32,12 +30,6 @@ namespace bgonav
               : fcl::CollisionObjectd(std::shared_ptr<fcl::CollisionGeometryd>(std::shared_ptr<void>(), &geometry),
                                       pose)
             {
-            }
-
-            void setWorldAABB(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi)
-            {
-                aabb.min_ = lo;
-                aabb.max_ = hi;
             }
         };
 
@@ -107,14 +99,13 @@ namespace bgonav
         /** \brief Narrow phase of the swept check. FCL's GJK for capsule-box pairs has an absolute
             tolerance: measured on FCL 0.7.0, segments penetrating a box face by up to ~1e-7 m were
             reported free. The capsule-box test is therefore done in closed form on the candidate boxes
-            that FCL's broad phase returns for the capsule's AABB. */
+            of the manager's AABB tree (sweepHits). */
         struct ExactSweep
         {
             Eigen::Vector3d from;
             Eigen::Vector3d axis;
             double squaredRadius;
             int dimension;
-            bool hit{false};
         };
 
         /** \brief Narrow phase of distance(): point-box distance in closed form, FCL's broad phase
@@ -137,16 +128,66 @@ namespace bgonav
             return best <= 0.0;
         }
 
-        bool stopAtFirstSweptContact(fcl::CollisionObjectd *o1, fcl::CollisionObjectd *o2, void *data)
+        bool sweptContact(const ExactSweep &sweep, const Box &box)
         {
-            auto *sweep = static_cast<ExactSweep *>(data);
-            if (sweep->hit)
-                return true;
-            const void *user = o1->getUserData() != nullptr ? o1->getUserData() : o2->getUserData();
-            const Box &box = *static_cast<const Box *>(user);
-            sweep->hit = segmentBoxSquaredDistance(sweep->from, sweep->axis, box, sweep->dimension) <=
-                         sweep->squaredRadius;
-            return sweep->hit;
+            return segmentBoxSquaredDistance(sweep.from, sweep.axis, box, sweep.dimension) <= sweep.squaredRadius;
+        }
+
+        /** \brief Whether the segment from + t axis, t in [0, 1], meets the AABB grown by `grow` on every axis
+            (slab test). The grown AABB contains every point within `grow` of the AABB, so false proves that the
+            capsule misses it. */
+        bool segmentMeetsGrownAABB(const ExactSweep &sweep, const Eigen::Vector3d &inverseAxis, const fcl::AABBd &bv,
+                                   double grow)
+        {
+            double enter = 0.0, leave = 1.0;
+            for (int i = 0; i < sweep.dimension; ++i)
+            {
+                const double lo = bv.min_[i] - grow, hi = bv.max_[i] + grow;
+                if (sweep.axis[i] == 0.0)
+                {
+                    if (sweep.from[i] < lo || sweep.from[i] > hi)
+                        return false;
+                    continue;
+                }
+                double t0 = (lo - sweep.from[i]) * inverseAxis[i], t1 = (hi - sweep.from[i]) * inverseAxis[i];
+                if (t0 > t1)
+                    std::swap(t0, t1);
+                enter = std::max(enter, t0);
+                leave = std::min(leave, t1);
+                if (enter > leave)
+                    return false;
+            }
+            return true;
+        }
+
+        /** \brief Broad and narrow phase of the swept check on the manager's AABB tree. FCL's own traversal
+            culls nodes by overlap with the query's AABB, which for a long diagonal segment is a square holding
+            most of the map (measured on a 512 x 512 Moving AI map: the closed-form test ran on most of the
+            boxes of every long motion); culling each node by the segment itself keeps only the boxes along it. */
+        bool sweepHitsTree(const fcl::DynamicAABBTreeCollisionManagerd::DynamicAABBNode *node, const ExactSweep &sweep,
+                           const Eigen::Vector3d &inverseAxis, double grow)
+        {
+            if (!node || !segmentMeetsGrownAABB(sweep, inverseAxis, node->bv, grow))
+                return false;
+            if (node->isLeaf())
+            {
+                const auto *object = static_cast<const fcl::CollisionObjectd *>(node->data);
+                return sweptContact(sweep, *static_cast<const Box *>(object->getUserData()));
+            }
+            return sweepHitsTree(node->children[0], sweep, inverseAxis, grow) ||
+                   sweepHitsTree(node->children[1], sweep, inverseAxis, grow);
+        }
+
+        bool sweepHits(const fcl::DynamicAABBTreeCollisionManagerd &manager, const ExactSweep &sweep, double radius)
+        {
+            Eigen::Vector3d inverseAxis = Eigen::Vector3d::Zero();
+            for (int i = 0; i < sweep.dimension; ++i)
+                if (sweep.axis[i] != 0.0)
+                    inverseAxis[i] = 1.0 / sweep.axis[i];
+            // The cull is only a filter, so a margin for rounding in the slab parameters costs nothing in
+            // exactness: the closed-form test decides every box it lets through.
+            const double grow = radius * (1.0 + 1e-9) + 1e-9;
+            return sweepHitsTree(manager.getTree().getRoot(), sweep, inverseAxis, grow);
         }
 
         void requireRadius(double radius)
@@ -252,15 +293,10 @@ namespace bgonav
         Eigen::Vector3d centre = p;
         if (dimension_ == 2)
             centre.z() = 0.0;
-        fcl::Sphered sphere(radius);
-        fcl::Transform3d pose = fcl::Transform3d::Identity();
-        pose.translation() = centre;
-        StackQueryObject query(sphere, pose);
         // Same closed-form narrow phase as the swept check (a segment of length 0); it agrees with
         // FCL's sphere-box test (collision iff squared distance <= r^2) without its per-pair overhead.
-        ExactSweep sweep{centre, Eigen::Vector3d::Zero(), radius * radius, dimension_};
-        fcl_->manager.collide(&query, &sweep, stopAtFirstSweptContact);
-        return !sweep.hit;
+        const ExactSweep sweep{centre, Eigen::Vector3d::Zero(), radius * radius, dimension_};
+        return !sweepHits(fcl_->manager, sweep, radius);
     }
 
     bool World::isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const
@@ -282,17 +318,8 @@ namespace bgonav
         if (length <= kDegenerateLength)
             return isFree(0.5 * (from + to), radius + 0.5 * length);
 
-        // fcl::Capsuled is centred on its origin with its axis along local z.
-        fcl::Capsuled capsule(radius, length);
-        fcl::Transform3d pose = fcl::Transform3d::Identity();
-        pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / length).toRotationMatrix();
-        pose.translation() = 0.5 * (from + to);
-        StackQueryObject query(capsule, pose);
-        const Eigen::Vector3d r = Eigen::Vector3d::Constant(radius);
-        query.setWorldAABB(from.cwiseMin(to) - r, from.cwiseMax(to) + r);
-        ExactSweep sweep{from, axis, radius * radius, dimension_};
-        fcl_->manager.collide(&query, &sweep, stopAtFirstSweptContact);
-        return !sweep.hit;
+        const ExactSweep sweep{from, axis, radius * radius, dimension_};
+        return !sweepHits(fcl_->manager, sweep, radius);
     }
 
     double World::distance(const Eigen::Vector3d &p) const

@@ -178,6 +178,8 @@ namespace bgonav
             order), in the order found. */
         std::vector<std::pair<Motion *, Motion *>> bridges_;
         unsigned long failedExtensions_{0};
+        /// si validates states and motions exactly on one World (set by solve(); see exactWorldValidation).
+        bool exactValidation_{false};
         unsigned int graphNeighbors_{0};
         double exploreFactor_{1.};
         ompl::RNG rng_;

@@ -12,9 +12,10 @@ namespace bgonav
 {
     /** \brief A world of static obstacles held as FCL boxes in a dynamic AABB tree.
 
-        FCL's broad phase (fcl::DynamicAABBTreeCollisionManagerd, with an fcl::Sphered or fcl::Capsuled
-        query object) selects the candidate boxes; the narrow phase is closed-form point/segment-box
-        distance, exact up to rounding (FCL's own GJK capsule-box test has a ~1e-7 m tolerance).
+        The boxes live in FCL's broad phase (fcl::DynamicAABBTreeCollisionManagerd). Its AABB tree selects
+        the candidate boxes, culled by the query sphere or swept segment itself; the narrow phase is
+        closed-form point/segment-box distance, exact up to rounding (FCL's own GJK capsule-box test has a
+        ~1e-7 m tolerance).
 
         Queries take the radius of the body (a sphere; a disc in 2D, where boxes are extruded along
         z and every query point has z = 0). All queries are const and thread-safe: each builds its own
@@ -40,8 +41,8 @@ namespace bgonav
         bool isFree(const Eigen::Vector3d &p, double radius) const;
 
         /** \brief Exact swept check: the sphere moved along the straight segment a -> b (a capsule)
-            touches no obstacle (touching counts as collision). The capsule (an fcl::Capsuled with a
-            tight AABB) goes through FCL's broad phase; each candidate box is then tested in closed form
+            touches no obstacle (touching counts as collision). The manager's AABB tree is walked with a
+            slab test of the segment against each node grown by the radius; each box left is tested in closed form
             (segment-box distance <= radius), because FCL's GJK capsule-box test has a tolerance of about
             1e-7 m and would accept motions that just touch or graze a box. */
         bool isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const;
