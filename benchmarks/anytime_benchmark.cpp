@@ -283,7 +283,7 @@ int main(int argc, char **argv)
     bool quick = false;
     std::string outFile, problemFilter;
     bool oneShotOnly = false, heldOut = false;
-    bgonav::ParamMap bgoParams;
+    std::vector<std::string> bgoAssignments;
     for (int i = 1; i < argc; ++i)
     {
         const std::string arg = argv[i];
@@ -305,13 +305,7 @@ int main(int argc, char **argv)
         else if (arg == "--held-out")
             heldOut = true;
         else if (arg == "--bgo-param" && hasValue)
-        {
-            const std::string kv = argv[++i];
-            const auto eq = kv.find('=');
-            if (eq == std::string::npos || eq == 0)
-                return usage("--bgo-param expects key=value, got '" + kv + "'");
-            bgoParams[kv.substr(0, eq)] = kv.substr(eq + 1);
-        }
+            bgoAssignments.emplace_back(argv[++i]);
         else
             return usage("unknown or incomplete option " + arg);
     }
@@ -321,6 +315,15 @@ int main(int argc, char **argv)
         return usage("--budget must be positive");
     if (seed < 1)
         return usage("--seed must be at least 1");
+    bgonav::ParamMap bgoParams;
+    try
+    {
+        bgoParams = bgonav::parseParamAssignments(bgoAssignments, "--bgo-param");
+    }
+    catch (const std::exception &e)
+    {
+        return usage(e.what());
+    }
     if (quick)
     {
         runs = std::min(runs, 5);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <sstream>
 
@@ -101,6 +102,29 @@ namespace bgonav::dwa
                     break;
             }
         }
+
+        /** \brief Sets `target` from `value` when `name` is `field` (returns false otherwise); a value that
+            names none of the choices is an InputError listing them ("expected a, b or c"). */
+        template <class Enum>
+        bool setChoice(const std::string &name, const std::string &value, const char *field, Enum &target,
+                       std::initializer_list<std::pair<const char *, Enum>> choices)
+        {
+            if (name != field)
+                return false;
+            std::string expected;
+            std::size_t index = 0;
+            for (const auto &[text, choice] : choices)
+            {
+                if (value == text)
+                {
+                    target = choice;
+                    return true;
+                }
+                expected += (index == 0 ? "" : index + 1 == choices.size() ? " or " : ", ") + std::string(text);
+                ++index;
+            }
+            throw InputError("", name, "expected " + expected + ", got '" + value + "'");
+        }
     }  // namespace
 
     Config makePreset(const std::string &name)
@@ -177,60 +201,20 @@ namespace bgonav::dwa
 
     void setParameter(Config &config, const std::string &name, const std::string &value)
     {
-        if (name == "window")
-        {
-            if (value == "period")
-                config.window = WindowKind::Period;
-            else if (value == "horizon")
-                config.window = WindowKind::Horizon;
-            else
-                throw InputError("", name, "expected period or horizon, got '" + value + "'");
+        if (setChoice(name, value, "window", config.window,
+                      {{"period", WindowKind::Period}, {"horizon", WindowKind::Horizon}}) ||
+            setChoice(name, value, "normalization", config.normalization,
+                      {{"minmax", Normalization::MinMax}, {"sum", Normalization::Sum}}) ||
+            setChoice(name, value, "angular_change_reference", config.angular_change_reference,
+                      {{"start", AngularReference::Start},
+                       {"path", AngularReference::Path},
+                       {"line_of_sight", AngularReference::LineOfSight}}) ||
+            setChoice(name, value, "mover_prediction", config.mover_prediction,
+                      {{"constant_velocity", MoverPrediction::ConstantVelocity},
+                       {"reversible", MoverPrediction::Reversible},
+                       {"track", MoverPrediction::Track}}) ||
+            setChoice(name, value, "method", config.method, {{"dwa", Method::Dwa}, {"apf", Method::Apf}}))
             return;
-        }
-        if (name == "normalization")
-        {
-            if (value == "minmax")
-                config.normalization = Normalization::MinMax;
-            else if (value == "sum")
-                config.normalization = Normalization::Sum;
-            else
-                throw InputError("", name, "expected minmax or sum, got '" + value + "'");
-            return;
-        }
-        if (name == "angular_change_reference")
-        {
-            if (value == "start")
-                config.angular_change_reference = AngularReference::Start;
-            else if (value == "path")
-                config.angular_change_reference = AngularReference::Path;
-            else if (value == "line_of_sight")
-                config.angular_change_reference = AngularReference::LineOfSight;
-            else
-                throw InputError("", name, "expected start, path or line_of_sight, got '" + value + "'");
-            return;
-        }
-        if (name == "mover_prediction")
-        {
-            if (value == "constant_velocity")
-                config.mover_prediction = MoverPrediction::ConstantVelocity;
-            else if (value == "reversible")
-                config.mover_prediction = MoverPrediction::Reversible;
-            else if (value == "track")
-                config.mover_prediction = MoverPrediction::Track;
-            else
-                throw InputError("", name, "expected constant_velocity, reversible or track, got '" + value + "'");
-            return;
-        }
-        if (name == "method")
-        {
-            if (value == "dwa")
-                config.method = Method::Dwa;
-            else if (value == "apf")
-                config.method = Method::Apf;
-            else
-                throw InputError("", name, "expected dwa or apf, got '" + value + "'");
-            return;
-        }
         if (value == "true" || value == "false")
         {
             setParameter(config, name, value == "true" ? 1.0 : 0.0);

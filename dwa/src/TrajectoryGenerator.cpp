@@ -11,6 +11,17 @@ namespace bgonav::dwa
     {
         // Bilinear interpolation of a 1-Lipschitz grid can change by up to sqrt(2) per metre.
         constexpr double kLipschitz = 1.4142135623730951;
+
+        /** One sub-step h of the braking that canStopFrom and canStopAmongMovers both follow: speed down by dv
+            (to 0 at most), yaw rate toward 0 by dw, then the pose integrated at the new rates. */
+        void brakeSubStep(double &x, double &y, double &theta, double &v, double &w, double dv, double dw, double h)
+        {
+            v = std::max(0.0, v - dv);
+            w = approach(w, 0.0, dw);
+            x += v * std::cos(theta) * h;
+            y += v * std::sin(theta) * h;
+            theta += w * h;
+        }
     }
 
     TrajectoryGenerator::TrajectoryGenerator(const Config &config, const ClearanceSource &statics)
@@ -166,11 +177,7 @@ namespace bgonav::dwa
             return true;
         while (v > 0.0)
         {
-            v = std::max(0.0, v - dv);
-            w = approach(w, 0.0, dw);
-            x += v * std::cos(theta) * h;
-            y += v * std::sin(theta) * h;
-            theta += w * h;
+            brakeSubStep(x, y, theta, v, w, dv, dw, h);
             ++k;
             for (std::size_t i = 0; i < movers.size(); ++i)
             {
@@ -198,11 +205,7 @@ namespace bgonav::dwa
         double lastQuery = -1.0, travelled = 0.0;
         while (v > 0.0 && w != 0.0)
         {
-            v = std::max(0.0, v - dv);
-            w = approach(w, 0.0, dw);
-            x += v * std::cos(theta) * h;
-            y += v * std::sin(theta) * h;
-            theta += w * h;
+            brakeSubStep(x, y, theta, v, w, dv, dw, h);
             travelled += v * h;
             if (lastQuery < 0.0 || lastQuery - kLipschitz * travelled <= margin)
             {

@@ -43,19 +43,6 @@ namespace
         return seconds >= 1.0 ? format("%g s", seconds) : format("%g ms", seconds * 1000.0);
     }
 
-    bgonav::ParamMap parseParams(const std::vector<std::string> &items)
-    {
-        bgonav::ParamMap params;
-        for (const auto &item : items)
-        {
-            const auto equals = item.find('=');
-            if (equals == std::string::npos || equals == 0)
-                throw bgonav::InputError("", "--param " + item, "expected key=value, e.g. --param range=2");
-            params[item.substr(0, equals)] = item.substr(equals + 1);
-        }
-        return params;
-    }
-
     std::string runLine(std::size_t index, const bgonav::PlanResult &r)
     {
         std::string line = "run " + std::to_string(index) + " seed " + std::to_string(r.seed) + ": ";
@@ -102,7 +89,7 @@ namespace
         request.planner = !options.planner.empty() ? options.planner : settings.name.value_or("bgo-rrt-connect");
         request.defaults = settings.params;
         request.defaultsSource = options.scenarioFile;
-        request.params = parseParams(options.params);
+        request.params = bgonav::parseParamAssignments(options.params, "--param");
         request.timeLimit = options.timeLimit;
         if (options.seed < 1 || options.seed + options.runs - 1 > 0xffffffffLL)
             throw bgonav::InputError("", "--seed", "must be between 1 and 4294967295 for every run");

@@ -48,6 +48,19 @@ namespace
     }
 }  // namespace
 
+bgonav::ParamMap bgonav::parseParamAssignments(const std::vector<std::string> &items, const std::string &option)
+{
+    ParamMap params;
+    for (const auto &item : items)
+    {
+        const auto equals = item.find('=');
+        if (equals == std::string::npos || equals == 0)
+            throw InputError("", option + " " + item, "expected key=value, e.g. " + option + " range=2");
+        params[item.substr(0, equals)] = item.substr(equals + 1);
+    }
+    return params;
+}
+
 bgonav::PlannerSettings bgonav::readPlannerSettings(const std::string &scenarioFile)
 {
     YAML::Node root;

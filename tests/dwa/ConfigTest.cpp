@@ -120,6 +120,36 @@ TEST(Config, SetParameterRejectsBadValuesNamingTheField)
     EXPECT_DOUBLE_EQ(c.r2, 2.0);
 }
 
+TEST(Config, ABadChoiceListsTheChoicesAndChangesNothing)
+{
+    Config c = makePreset("ea-dwa");
+    const MoverPrediction before = c.mover_prediction;
+    try
+    {
+        setParameter(c, "mover_prediction", std::string("psychic"));
+        FAIL() << "no error for an unknown mover_prediction";
+    }
+    catch (const bgonav::InputError &e)
+    {
+        EXPECT_EQ(e.field(), "mover_prediction");
+        EXPECT_NE(std::string(e.what()).find("expected constant_velocity, reversible or track, got 'psychic'"),
+                  std::string::npos)
+            << e.what();
+    }
+    EXPECT_EQ(c.mover_prediction, before);
+    try
+    {
+        setParameter(c, "method", std::string("mpc"));
+        FAIL() << "no error for an unknown method";
+    }
+    catch (const bgonav::InputError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("expected dwa or apf, got 'mpc'"), std::string::npos) << e.what();
+    }
+    setParameter(c, "angular_change_reference", std::string("line_of_sight"));
+    EXPECT_EQ(c.angular_change_reference, AngularReference::LineOfSight);
+}
+
 TEST(Config, ApplyParametersIsOrderIndependentAndValidatesTheResult)
 {
     Config c = makePreset("ea-dwa");

@@ -19,6 +19,10 @@ namespace bgonav
     /** \brief Planner parameters by name, as strings, the way OMPL's ParamSet takes them. */
     using ParamMap = std::map<std::string, std::string>;
 
+    /** \brief Command-line assignments `key=value` (as `--param range=2` gives them) into a ParamMap; a later
+        assignment of a key wins. Throws InputError naming `option` when an item has no '=' or an empty key. */
+    ParamMap parseParamAssignments(const std::vector<std::string> &items, const std::string &option);
+
     /** \brief The scenario file's optional `planner:` block, e.g. `planner: {name: bgo-rrt, range: 2,
         attraction: 2}`: `name` is the default planner, every other key a default parameter. */
     struct PlannerSettings
