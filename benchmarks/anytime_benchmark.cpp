@@ -33,9 +33,9 @@
 //   problem per Moving AI map. --problem: only problems whose label contains TEXT; --one-shot-only: leave out
 //   RRT* and BIT* (which use the whole budget; best known then comes from the references and the one-shot rows);
 //   --held-out: instead, problems the large-map setting was not chosen on (the third AcrosstheCape query of the
-//   largest bucket, two of arena2's and two of AR0011SR's largest bucket); --bgo-param: a parameter of the first BGO-RRT-Connect row over the
-//   scenario's (repeatable; the row's label
-//   says so). --out writes the markdown fragment (docs/anytime.md; `bgonav reproduce` includes it).
+//   largest bucket, two of arena2's and two of AR0011SR's largest bucket); --bgo-param: a parameter of the first
+//   BGO-RRT-Connect row over the scenario's (repeatable; the row's label says so). --out writes the markdown
+//   fragment (docs/anytime.md; `bgonav reproduce` includes it).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

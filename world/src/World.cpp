@@ -312,8 +312,8 @@ namespace bgonav
         }
         const Eigen::Vector3d axis = to - from;
         const double length = axis.norm();
-        // Below this length the capsule's orientation is numerically meaningless; the swept volume is
-        // then the sphere at the midpoint grown by the half length, which contains the true capsule.
+        // Below this length the slab test's inverse axis components overflow; the swept volume is then
+        // checked as the sphere at the midpoint grown by the half length, which contains the true capsule.
         constexpr double kDegenerateLength = 1e-12;
         if (length <= kDegenerateLength)
             return isFree(0.5 * (from + to), radius + 0.5 * length);

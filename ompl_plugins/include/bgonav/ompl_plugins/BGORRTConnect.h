@@ -46,9 +46,9 @@ namespace bgonav
          AcrosstheCape: 1.21x the optimum in the median). With graph_neighbors = k, the path is instead the
          shortest over both trees' states joined to their k nearest in each tree (ExploredGraph, lazily checked);
          with explore_factor = f the trees first keep growing to f times their size at the first connection.
-         Measured in benchmarks/anytime_benchmark (docs/anytime.md): on AcrosstheCape k = 10, f = 4 reach 5 % of
-         the optimum in most runs in about 1 s; on small maps the first path is already within 5 % and the graph
-         costs more than it gains, hence off by default.
+         Measured in benchmarks/anytime_benchmark (docs/anytime.md): on AcrosstheCape k = 6, f = 4 (the
+         "large-map setting") reach 5 % of the optimum in most runs in 0.6-0.7 s; on small maps the first path
+         is already within 5 % and the graph costs more than it gains, hence off by default.
        - Goals: any GoalSampleableRegion (GoalState, GoalStates, GoalLazySamples); other goals give
          UNRECOGNIZED_GOAL_TYPE, as RRTConnect does.
 

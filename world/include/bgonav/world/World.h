@@ -18,8 +18,9 @@ namespace bgonav
         ~1e-7 m tolerance).
 
         Queries take the radius of the body (a sphere; a disc in 2D, where boxes are extruded along
-        z and every query point has z = 0). All queries are const and thread-safe: each builds its own
-        FCL query object, as OMPL's parallel planners and MoveIt's ParallelPlan require. */
+        z and every query point has z = 0). All queries are const and thread-safe: each keeps its state on
+        its own stack (the tree walk of the checks, an FCL query object for distance()), as OMPL's parallel
+        planners and MoveIt's ParallelPlan require. */
     class World : public ClearanceSource
     {
     public:
