@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include <boost/math/constants/constants.hpp>
+
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/tools/config/SelfConfig.h>
 
@@ -75,6 +77,7 @@ void bgonav::BGORRT::clear()
     if (nn_)
         nn_->clear();
     lastGoalMotion_ = nullptr;
+    closingCandidates_.clear();
     schedule_.reset();
     failedExtensions_ = 0;
     fallbackReported_ = false;
@@ -118,6 +121,41 @@ bgonav::BGORRT::Motion *bgonav::BGORRT::tryConnectToGoal(Motion *motion, const o
     goalMotion->parent = motion;
     nn_->add(goalMotion);
     return pdef_->getGoal()->isSatisfied(goalMotion->state) ? goalMotion : nullptr;
+}
+
+bgonav::BGORRT::Motion *bgonav::BGORRT::closingParent(Motion *goalSample, double mu)
+{
+    nn_->nearestR(goalSample, mu, closingCandidates_);
+    for (Motion *candidate : closingCandidates_)
+        if (edgeAllowed(candidate, goalSample->state, true))
+            return candidate;
+    return nullptr;
+}
+
+bgonav::BGORRT::Motion *bgonav::BGORRT::approachParent(Motion *approach, const Eigen::Vector3d &goal, double mu)
+{
+    const KinematicConstraints &kc = settings_.constraints();
+    const Eigen::Vector3d point = position_->get(approach->state);
+    nn_->nearestR(approach, mu, closingCandidates_);
+    for (Motion *candidate : closingCandidates_)
+        if (edgeAllowed(candidate, approach->state) && kc.turnAllowed(position_->get(candidate->state), point, goal) &&
+            si_->checkMotion(candidate->state, approach->state))
+            return candidate;
+    return nullptr;
+}
+
+void bgonav::BGORRT::sampleApproachPoint(ob::State *goalSample, double mu)
+{
+    const KinematicConstraints &kc = settings_.constraints();
+    const Eigen::Vector3d goal = position_->get(goalSample);
+    const double azimuth = rng_.uniformReal(-boost::math::constants::pi<double>(), boost::math::constants::pi<double>());
+    // Uniform over the directions whose elevation the climb limit allows (a band of the sphere).
+    const double sinLimit = position_->dimension() < 3 ? 0. : kc.maxClimbAngle > 0. ? std::sin(kc.maxClimbAngle) : 1.;
+    const double sinElevation = rng_.uniformReal(-sinLimit, sinLimit);
+    const double cosElevation = std::sqrt(1. - sinElevation * sinElevation);
+    const Eigen::Vector3d direction(cosElevation * std::cos(azimuth), cosElevation * std::sin(azimuth), sinElevation);
+    const double shortest = std::min(std::max(kc.minSegmentLength, 1e-3 * mu), mu);
+    position_->set(goalSample, goal - rng_.uniformReal(shortest, mu) * direction);
 }
 
 void bgonav::BGORRT::takeGoalTargets(bool force)
@@ -167,6 +205,7 @@ ob::PlannerStatus bgonav::BGORRT::solve(const ob::PlannerTerminationCondition &p
     const double mu = settings_.getRange();
     const double alpha = settings_.effectiveAttraction();
     const double goalBias = settings_.getGoalBias();
+    const bool kinematicLimits = position_ && settings_.constraints().any();
     Motion *solution = nullptr;
     Motion *approximation = nullptr;
     double approximationDistance = std::numeric_limits<double>::infinity();
@@ -200,6 +239,24 @@ ob::PlannerStatus bgonav::BGORRT::solve(const ob::PlannerTerminationCondition &p
             sampler_->sampleUniform(rstate);
 
         Motion *nmotion = nn_->nearest(rmotion);
+        bool approachStep = false;
+        if (goalSample && kinematicLimits)
+        {
+            // Under the limits the goal's own samples would keep choosing the node that owns the goal's Voronoi
+            // cell, whose heading or height may forbid the closing edge: the tree could sit beside the goal for
+            // seconds. So close from any node within one step that may, or else step onto a random point one
+            // allowed closing edge before the goal from a node whose heading lets it turn there.
+            Motion *parent = si_->distance(nmotion->state, rstate) <= mu ? closingParent(rmotion, mu) : nullptr;
+            if (!parent)
+            {
+                const Eigen::Vector3d goalPosition = position_->get(rstate);
+                sampleApproachPoint(rstate, mu);
+                goalSample = false;
+                parent = approachParent(rmotion, goalPosition, mu);
+                approachStep = parent != nullptr;
+            }
+            nmotion = parent ? parent : nn_->nearest(rmotion);
+        }
         const ob::State *target = position_ ? nearestGoalTarget(nmotion->state) : nullptr;
         const double weight = schedule_.weight();
         const double d = si_->distance(nmotion->state, rstate);
@@ -214,7 +271,7 @@ ob::PlannerStatus bgonav::BGORRT::solve(const ob::PlannerTerminationCondition &p
         // (plain RRT's goal step), which lets a turn-constrained tree end exactly on the goal. Only for goal
         // samples, so that nodes near the goal keep exploring toward uniform samples.
         const bool closingStep = goalSample && d <= mu;
-        if (closingStep)
+        if (closingStep || approachStep)
             dstate = rstate;
         else if (target && weight > 0. && alpha > 0.)
         {

@@ -7,6 +7,7 @@
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include <bgonav/ompl_plugins/BGORRTConnect.h>
 
@@ -15,6 +16,8 @@ namespace og = ompl::geometric;
 
 int main()
 {
+    // Before any planner or sampler exists, as OMPL requires; the same seed gives the same path every run.
+    ompl::RNG::setSeed(42);
     auto space = std::make_shared<ob::RealVectorStateSpace>(2);
     ob::RealVectorBounds bounds(2);
     bounds.setLow(0.0);

@@ -125,7 +125,9 @@ TEST(BSpline, SmoothedPrunedPathsAreExactlyValid)
             std::string why;
             EXPECT_TRUE(s.world->pathFree(path, &why)) << kindName(kind) << ": " << why;
             if (corners >= 3)
+            {
                 EXPECT_TRUE(smoothed);
+            }
             EXPECT_LT(dist(positionOf(kind, path.getState(0)), {0, 0, is3D(kind) ? 5. : 0.}), 1e-9);
             EXPECT_LT(dist(positionOf(kind, path.getStates().back()), {85, 30, is3D(kind) ? 5. : 0.}), 1e-9);
         }
@@ -238,7 +240,9 @@ TEST(Kinematics, TreeAndFinalPathRespectTurnLengthAndClimbLimits)
             ASSERT_TRUE(params.setParam("max_turn_angle", "90"));
             ASSERT_TRUE(params.setParam("min_segment_length", "1"));
             if (is3D(kind))
+            {
                 ASSERT_TRUE(params.setParam("max_climb_angle", "30"));
+            }
             bgonav::KinematicConstraints kc;
             kc.maxTurnAngle = 90. * kPi / 180.;
             kc.minSegmentLength = 1.;
@@ -247,18 +251,9 @@ TEST(Kinematics, TreeAndFinalPathRespectTurnLengthAndClimbLimits)
             for (bool smooth : {false, true})
             {
                 params.setParam("smooth", smooth ? "true" : "false");
-                // A tree under a 90 degree turn limit can trap itself (measured: BGO-RRT in R3 found no exact
-                // path in 10 s in 3 of 100 repetitions of this test); what is tested is that a returned path and
-                // the tree keep the limits, so a trapped run is retried from a fresh tree.
-                ob::PlannerStatus status;
-                for (int attempt = 0; attempt < 3; ++attempt)
-                {
-                    planner->clear();
-                    s.pdef->clearSolutionPaths();
-                    status = planner->solve(10.0);
-                    if (status == ob::PlannerStatus::EXACT_SOLUTION)
-                        break;
-                }
+                planner->clear();
+                s.pdef->clearSolutionPaths();
+                const ob::PlannerStatus status = planner->solve(10.0);
                 ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION)
                     << (connect ? "connect " : "rrt ") << kindName(kind) << (smooth ? " smooth" : "");
                 ob::PlannerData data(s.si);
@@ -275,13 +270,17 @@ TEST(Kinematics, TreeAndFinalPathRespectTurnLengthAndClimbLimits)
                         const P3 c = positionOf(kind, data.getVertex(j).getState());
                         // The closing edge into the goal is exempt from the minimum length (documented).
                         if (!(data.isGoalVertex(j) && !connect))
+                        {
                             EXPECT_GE(dist(b, c), 1. - 1e-9);
+                        }
                         EXPECT_LE(std::abs(c.z - b.z), std::hypot(c.x - b.x, c.y - b.y) * std::tan(kc.maxClimbAngle) + 1e-9);
                         std::vector<unsigned int> in;
                         data.getIncomingEdges(i, in);
                         for (unsigned int h : in)
                             if (data.getVertex(h).getTag() == data.getVertex(i).getTag())
+                            {
                                 EXPECT_LE(turnDegrees(positionOf(kind, data.getVertex(h).getState()), b, c), 90. + 1e-6);
+                            }
                     }
                 }
                 og::PathGeometric path = *s.pdef->getSolutionPath()->as<og::PathGeometric>();
@@ -338,4 +337,34 @@ TEST(TightenCorners, ShortensPrunedPathsAndKeepsThemExactlyValid)
         EXPECT_TRUE(s.world->pathFree(path, &why)) << why;
     }
     EXPECT_GT(shorter, 0);
+}
+
+TEST(Kinematics, ATurnAndClimbLimitedTreeClosesOnTheGoalInR3)
+{
+    // Under turn and climb limits the node nearest the goal may face the wrong way for the closing edge. Measured
+    // before the fix, 200 runs of this setup: 9 found no exact path in 400000 iterations (34 of 200 in 3 s);
+    // after it the most any of 300 runs needed was 33572. The budget is counted in iterations (one per call of
+    // the termination condition), so that the test does not depend on the machine's speed.
+    for (int run = 0; run < 60; ++run)
+    {
+        Scene s = referenceSetup(SpaceKind::R3);
+        auto planner = std::make_shared<bgonav::BGORRT>(s.si);
+        planner->setRange(2.);
+        planner->setMaxTurnAngle(90.);
+        planner->setMinSegmentLength(1.);
+        planner->setMaxClimbAngle(30.);
+        planner->setProblemDefinition(s.pdef);
+        long iterations = 0;
+        const ob::PlannerStatus status =
+            planner->solve(ob::PlannerTerminationCondition([&] { return ++iterations > 200000; }));
+        ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION) << "run " << run << ", " << iterations << " iterations";
+        og::PathGeometric path = *s.pdef->getSolutionPath()->as<og::PathGeometric>();
+        EXPECT_TRUE(s.world->pathFree(path));
+        bgonav::KinematicConstraints kc;
+        kc.maxTurnAngle = 90. * kPi / 180.;
+        kc.minSegmentLength = 1.;
+        kc.maxClimbAngle = 30. * kPi / 180.;
+        const bgonav::KinematicViolation v = bgonav::checkKinematics(kc, path, false);
+        EXPECT_TRUE(v.ok) << "run " << run << ": " << v.what;
+    }
 }

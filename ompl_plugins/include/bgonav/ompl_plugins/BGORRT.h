@@ -31,6 +31,11 @@ namespace bgonav
          must first be left away from the goal degrades the planner to plain RRT until it gets out.
        - Each new node within μ of a goal state tries an explicit straight connection to it (OMPL's default goal
          threshold is 2.2e-16, so an attracted step would never land on the goal by chance).
+       - Under kinematic limits a goal sample closes from the nearest node within μ whose closing edge the limits
+         allow; if there is none, it becomes an approach point: a random point one allowed closing edge before
+         the goal (length in [L, μ], elevation within the climb limit), stepped onto from a nearby node from
+         which the turn into the closing edge is allowed. Without this the node nearest the goal, facing the
+         wrong way, took every goal sample and the tree could circle the goal for seconds.
        - Approximate solutions: yes. If time runs out, the branch closest to the goal is returned as
          APPROXIMATE_SOLUTION (TIMEOUT when the tree never grew beyond the start).
        - Kinematic constraints on the returned path: on the pruned polyline every constraint holds, except that the
@@ -105,6 +110,15 @@ namespace bgonav
         bool edgeAllowed(const Motion *from, const ompl::base::State *to, bool closing = false) const;
         /** \brief Tries a straight edge from motion to the goal target; returns the goal motion or nullptr. */
         Motion *tryConnectToGoal(Motion *motion, const ompl::base::State *target);
+        /** \brief Under kinematic limits: the nearest node within mu of a goal sample whose closing edge the
+            limits allow, or nullptr. */
+        Motion *closingParent(Motion *goalSample, double mu);
+        /** \brief Moves a goal sample back to a random point from which a closing edge of length at most mu keeps
+            the climb limit. */
+        void sampleApproachPoint(ompl::base::State *goalSample, double mu);
+        /** \brief Under kinematic limits: the nearest node within mu of an approach point that may step onto it
+            and from which the closing edge to goal would keep the turn limit, or nullptr. */
+        Motion *approachParent(Motion *approach, const Eigen::Vector3d &goal, double mu);
         void takeGoalTargets(bool force);
 
         BGOSettings settings_;
@@ -112,6 +126,7 @@ namespace bgonav
         ompl::base::StateSamplerPtr sampler_;
         std::unique_ptr<PositionAccess> position_;
         std::vector<ompl::base::State *> goalTargets_;
+        std::vector<Motion *> closingCandidates_;
         AttractionSchedule schedule_;
         Motion *lastGoalMotion_{nullptr};
         unsigned long failedExtensions_{0};
