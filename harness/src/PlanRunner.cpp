@@ -4,11 +4,13 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <set>
 #include <stdexcept>
 
 #include <Eigen/Geometry>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
 #include <yaml-cpp/yaml.h>
 
@@ -29,6 +31,29 @@ namespace
         for (const auto &name : names)
             out += (out.empty() ? "" : ", ") + name;
         return out;
+    }
+
+    /** \brief Every parameter name some registered planner declares. A scenario's `planner:` block may carry
+        defaults meant for other planners than the one run, but a key that none of them knows is a typo. */
+    const std::set<std::string> &parametersOfAnyPlanner()
+    {
+        // Planners declare their parameters in their constructors, whatever the space, so a throwaway plane
+        // serves. Built while the scenario file is read, never between a run's reseed and its solve, so that the
+        // seeds OMPL hands to the throwaway planners cannot shift any run's random numbers.
+        static const std::set<std::string> names = [] {
+            auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+            space->setBounds(0.0, 1.0);
+            auto si = std::make_shared<ob::SpaceInformation>(space);
+            std::set<std::string> all;
+            for (const std::string &planner : bgonav::plannerNames())
+            {
+                std::vector<std::string> own;
+                bgonav::allocatePlanner(planner, si)->params().getParamNames(own);
+                all.insert(own.begin(), own.end());
+            }
+            return all;
+        }();
+        return names;
     }
 
     double median(std::vector<double> values)
@@ -90,8 +115,15 @@ bgonav::PlannerSettings bgonav::readPlannerSettings(const std::string &scenarioF
         const std::string value = entry.second.as<std::string>();
         if (key == "name")
             settings.name = value;
-        else
+        else if (parametersOfAnyPlanner().count(key))
             settings.params[key] = value;
+        else
+        {
+            const std::set<std::string> &known = parametersOfAnyPlanner();
+            throw InputError(scenarioFile, "planner." + key,
+                             "no planner has a parameter '" + key + "'; the planners' parameters are: " +
+                                 joinNames({known.begin(), known.end()}));
+        }
     }
     return settings;
 }

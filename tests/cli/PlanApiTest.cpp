@@ -144,6 +144,27 @@ TEST(PlannerSettings, ReadsThePlannerBlock)
     EXPECT_THROW(bgonav::readPlannerSettings(dir.file("bad.yaml")), bgonav::InputError);
 }
 
+TEST(PlannerSettings, AKeyOfAnotherPlannerIsKeptAndAKeyOfNoPlannerIsAnError)
+{
+    cli_test::ScratchDir dir;
+    // `ants` belongs to aco only: a default for that planner, kept though the block names bgo-rrt.
+    cli_test::writeText(dir.file("other.yaml"), "bounds: [0, 0, 1, 1]\nplanner: {name: bgo-rrt, ants: 5}\n");
+    EXPECT_EQ(bgonav::readPlannerSettings(dir.file("other.yaml")).params.at("ants"), "5");
+    cli_test::writeText(dir.file("typo.yaml"), "bounds: [0, 0, 1, 1]\nplanner: {name: bgo-rrt, rnage: 2}\n");
+    try
+    {
+        bgonav::readPlannerSettings(dir.file("typo.yaml"));
+        ADD_FAILURE() << "a parameter no planner declares was accepted";
+    }
+    catch (const bgonav::InputError &e)
+    {
+        EXPECT_EQ(e.file(), dir.file("typo.yaml"));
+        EXPECT_EQ(e.field(), "planner.rnage");
+        EXPECT_NE(std::string(e.what()).find("no planner has a parameter 'rnage'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(", range,"), std::string::npos) << e.what();
+    }
+}
+
 TEST(SvgWriter, MapsWorldToPixelsWithYUp)
 {
     bgonav::Box view;

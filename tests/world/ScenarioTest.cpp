@@ -18,11 +18,12 @@ boxes:
 start: [0, 0, 0.5]
 goal: [85, 30]
 uav: {radius: 0.5, max_speed: 6.0}
-controller: {name: ea-dwa}
+local: {preset: ea-dwa}
+sim: {dt: 0.1}
 )";
 }  // namespace
 
-TEST(Scenario, LoadsBoxScenarioWithDefaultsAndForeignKeys)
+TEST(Scenario, LoadsBoxScenarioWithDefaultsAndTheSectionsOtherModulesRead)
 {
     TempDir dir;
     const std::string file = dir.write("s.yaml", kBoxScenario);
@@ -147,8 +148,19 @@ TEST(Scenario, EveryBadInputNamesFileAndField)
     EXPECT_INPUT_ERROR(loadScenario(f), f, "bounds", "positive");
     f = scenario("boundsNan.yaml", "bounds: [0, 0, .nan, 10]\nstart: [1, 1]\ngoal: [9, 9]\n");
     EXPECT_INPUT_ERROR(loadScenario(f), f, "bounds[2]", "finite");
+    f = scenario("boundsInverted.yaml", "bounds: [10, 0, 0, 10]\nstart: [1, 1]\ngoal: [9, 9]\n");
+    EXPECT_INPUT_ERROR(loadScenario(f), f, "bounds", "size along x must be positive (xmax > xmin), got [10, 0, 0, 10]");
     f = scenario("boxNeg.yaml", ok + "boxes: [[2, 2, 3, 3], [5, 5, 4, 6]]\n");
     EXPECT_INPUT_ERROR(loadScenario(f), f, "boxes[1]", "positive");
+    // A misspelt key must not fall back to a default without a word.
+    f = scenario("typo.yaml", ok + "inflaton: 0\n");
+    EXPECT_INPUT_ERROR(loadScenario(f), f, "inflaton", "unknown key (did you mean 'inflation'?)");
+    f = scenario("foreign.yaml", ok + "controller: {name: ea-dwa}\n");
+    EXPECT_INPUT_ERROR(loadScenario(f), f, "controller", "expected one of: bounds, boxes, map");
+    f = scenario("uavTypo.yaml", ok + "uav: {radius: 0.5, max_sped: 6}\n");
+    EXPECT_INPUT_ERROR(loadScenario(f), f, "uav.max_sped", "did you mean 'max_speed'?");
+    f = scenario("mapTypo.yaml", "map: {movingai: t.map, cellsize: 2}\nstart: [1, 1]\ngoal: [1.5, 1.5]\n");
+    EXPECT_INPUT_ERROR(loadScenario(f), f, "map.cellsize", "did you mean 'cell_size'?");
     f = scenario("boxZero.yaml", ok + "boxes: [[2, 2, 2, 3]]\n");
     EXPECT_INPUT_ERROR(loadScenario(f), f, "boxes[0]", "positive");
     f = scenario("boxCount.yaml", ok + "boxes: [[2, 2, 3]]\n");

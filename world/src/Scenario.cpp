@@ -45,8 +45,11 @@ namespace bgonav
                 if (!(b.max[i] > b.min[i]))
                 {
                     static const char *axes = "xyz";
+                    std::string given;
+                    for (double x : v)
+                        given += (given.empty() ? "" : ", ") + formatNumber(x);
                     f.fail(field, std::string("size along ") + axes[i] + " must be positive (" + axes[i] +
-                                      "max > " + axes[i] + "min), got " + formatBox(b, dimension));
+                                      "max > " + axes[i] + "min), got [" + given + "]");
                 }
             }
             return b;
@@ -74,6 +77,7 @@ namespace bgonav
         void readMap(const YamlFields &root, Scenario &s)
         {
             const YamlFields map = root.child("map");
+            map.rejectUnknownKeys({"ros", "movingai", "cell_size"});
             const bool ros = map.has("ros"), movingAi = map.has("movingai");
             if (ros == movingAi)
                 map.fail("map", "expected exactly one of 'ros: FILE.yaml' or 'movingai: FILE.map'");
@@ -132,6 +136,13 @@ namespace bgonav
     Scenario loadScenario(const std::string &file)
     {
         const YamlFields root(file, detail::loadYamlFile(file));
+        // One format for every tool: the world's keys and the sections the planners and the simulation read.
+        // A misspelt key would otherwise fall back to a default without a word.
+        root.rejectUnknownKeys({"bounds", "boxes", "map", "cell_size", "inflation", "uav", "start", "goal", "planner",
+                                "local", "sensor", "sim", "dynamic_obstacles"});
+        if (root.has("uav"))
+            root.child("uav").rejectUnknownKeys(
+                {"radius", "max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel", "brake_decel"});
         Scenario s;
         s.file = file;
 

@@ -44,7 +44,9 @@ namespace bgonav
         `map: {ros: FILE.yaml}` / `map: {movingai: FILE.map, cell_size: m}` with paths relative to the
         scenario file. With a map, `bounds` defaults to the grid's rectangle, `cell_size` is the map's
         resolution (for Moving AI: `map.cell_size`, else the top-level `cell_size`, else 1 m) and maps are
-        2D only. Unknown keys are allowed (other modules read them). Throws InputError naming the file and
+        2D only. The top level may hold besides these only the sections other modules read (`planner`,
+        `local`, `sensor`, `sim`, `dynamic_obstacles`), and `uav` only the vehicle's radius and limits: any other
+        key is an InputError naming it and the closest known key (a typo must not fall back to a default). Throws InputError naming the file and
         field; also when start or goal is out of bounds or inside an obstacle inflated by
         planningRadius() (touching counts as inside), naming the obstacle. */
     Scenario loadScenario(const std::string &file);
