@@ -1,4 +1,5 @@
 // `bgonav plan`: global planning runs on a scenario, with a summary line per run, JSON and SVG output.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -91,6 +92,8 @@ namespace
         request.defaultsSource = options.scenarioFile;
         request.params = bgonav::parseParamAssignments(options.params, "--param");
         request.timeLimit = options.timeLimit;
+        if (!(request.timeLimit > 0.0) || !std::isfinite(request.timeLimit))
+            throw bgonav::InputError("", "--time-limit", "expected a finite number of seconds > 0");
         if (options.seed < 1 || options.seed + options.runs - 1 > 0xffffffffLL)
             throw bgonav::InputError("", "--seed", "must be between 1 and 4294967295 for every run");
         if (!options.svgFile.empty() && (options.svgRun < 0 || options.svgRun >= options.runs))
@@ -153,8 +156,7 @@ void bgonav::addPlanCommand(CLI::App &app)
     command->add_option("-s,--seed", options->seed, "OMPL seed of the first run; run i uses seed+i")
         ->capture_default_str();
     command->add_option("-t,--time-limit", options->timeLimit, "Seconds of planning per run")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->capture_default_str();
     command->add_option("--json", options->jsonFile, "Write every run (path, status, figures) as JSON");
     command->add_option("--svg", options->svgFile, "Draw the map, the planner's tree and the path as SVG");
     command->add_option("--svg-run", options->svgRun, "Which run the SVG shows")->capture_default_str();

@@ -237,8 +237,7 @@ void bgonav::addSimCommand(CLI::App &app)
                         "Seed of the first run (global planner, obstacle phases, sensor noise); run i uses seed+i")
         ->capture_default_str();
     command->add_option("--global-time", options->globalTime, "Seconds of global planning per run")
-        ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->capture_default_str();
     command->add_option("--json", options->jsonFile, "Write every run (metrics, trajectory, obstacles) as JSON");
     command->add_option("--svg", options->svgFile, "Draw map, global path, key points, flight and obstacles");
     command->add_option("--svg-run", options->svgRun, "Which run the SVG shows")->capture_default_str();

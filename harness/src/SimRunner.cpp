@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 
 #include "bgonav/dwa/KeyPoints.h"
@@ -37,8 +38,8 @@ namespace bgonav::harness
             const PlannerSettings settings = readPlannerSettings(scenario_.scenario.file);
             plannerDefaults_ = settings.params;
         }
-        if (!(request_.globalTimeLimit > 0.0))
-            throw InputError("", "--global-time", "expected a time limit > 0");
+        if (!(request_.globalTimeLimit > 0.0) || !std::isfinite(request_.globalTimeLimit))
+            throw InputError("", "--global-time", "expected a finite time limit > 0 (seconds)");
     }
 
     SimRunner::~SimRunner() = default;

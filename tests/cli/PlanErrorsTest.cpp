@@ -155,3 +155,21 @@ TEST(PlanErrors, UnwritableOutputFile)
     cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
     expectOneLineError(runTool(dir, "plan ok.yaml -q --json /nonexistent_dir/out.json"), {"/nonexistent_dir/out.json"});
 }
+
+TEST(PlanErrors, ATimeLimitThatIsNoPositiveFiniteNumberNamesTheOption)
+{
+    ScratchDir dir;
+    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    for (const char *value : {"-1", "0", "nan", "inf"})
+        expectOneLineError(runTool(dir, std::string("plan ok.yaml --time-limit ") + value),
+                           {"--time-limit", "finite number of seconds > 0"});
+}
+
+TEST(PlanErrors, AMisspeltScenarioKeyNamesTheKeyAndTheClosestKnownOne)
+{
+    ScratchDir dir;
+    cli_test::writeText(dir.file("typo.yaml"), replaced(kValidScenario, "inflation: 1.0", "inflaton: 1.0"));
+    expectOneLineError(runTool(dir, "plan typo.yaml"), {"typo.yaml", "inflaton", "did you mean 'inflation'?"});
+    cli_test::writeText(dir.file("param.yaml"), std::string(kValidScenario) + "planner: {rnage: 2}\n");
+    expectOneLineError(runTool(dir, "plan param.yaml"), {"param.yaml", "planner.rnage", "no planner has"});
+}

@@ -1,5 +1,6 @@
 // Closed-loop runs on small scenarios, checked independently of the simulator's own collision code.
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -7,6 +8,7 @@
 #include "bgonav/harness/SimRunner.h"
 #include "bgonav/harness/Simulation.h"
 #include "bgonav/world/DistanceField2D.h"
+#include "bgonav/world/Errors.h"
 
 using namespace bgonav;
 using namespace bgonav::harness;
@@ -222,5 +224,24 @@ TEST(Simulation, EaDwaFliesT4AmongReversingShuttlesWithoutContact)
         EXPECT_GT(minClearance, 1e-4) << "seed " << seed;
         const auto &last = r.trajectory.back();
         EXPECT_LE(std::hypot(last.x - 10.0, last.y - 8.0), 0.3 + 1e-9) << "seed " << seed;
+    }
+}
+
+TEST(Simulation, AGlobalTimeLimitThatIsNoPositiveFiniteNumberIsRefusedUpFront)
+{
+    const SimScenario scenario = loadSimScenario(writeScenario("limits", kOpen));
+    for (double limit : {-1.0, 0.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()})
+    {
+        SimRequest request;
+        request.globalTimeLimit = limit;
+        try
+        {
+            SimRunner runner(scenario, request);
+            ADD_FAILURE() << "accepted --global-time " << limit;
+        }
+        catch (const InputError &e)
+        {
+            EXPECT_EQ(e.field(), "--global-time") << e.what();
+        }
     }
 }
