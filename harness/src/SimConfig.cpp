@@ -227,6 +227,10 @@ namespace bgonav::harness
     {
         SimScenario out;
         out.scenario = loadScenario(file);
+        if (out.scenario.dimension != 2)
+            throw InputError(file, "bounds",
+                             "the simulation flies in the plane, but this scenario is 3D (6 numbers); give "
+                             "[xmin, ymin, xmax, ymax] (the global planners take 3D scenarios: bgonav plan)");
         YAML::Node root;
         try
         {

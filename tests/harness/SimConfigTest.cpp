@@ -111,6 +111,22 @@ TEST(SimConfig, BadInputNamesTheField)
               "dynamic_obstacles[0]");
 }
 
+TEST(SimConfig, AThreeDimensionalScenarioIsRefusedNamingTheBounds)
+{
+    const std::string file = writeScenario("three_d", "bounds: [0, 0, 0, 10, 10, 10]\nstart: [1, 1, 1]\ngoal: [9, 9, 9]\n");
+    try
+    {
+        loadSimScenario(file);
+        ADD_FAILURE() << "a 3D scenario was accepted for the planar simulation";
+    }
+    catch (const InputError &e)
+    {
+        EXPECT_EQ(e.file(), file);
+        EXPECT_EQ(e.field(), "bounds");
+        EXPECT_NE(std::string(e.what()).find("flies in the plane"), std::string::npos) << e.what();
+    }
+}
+
 TEST(SimConfig, SetOverridesAreCheckedToo)
 {
     const SimScenario s = loadSimScenario(writeScenario("set", kBase));

@@ -207,6 +207,12 @@ TEST(MovingAiMap, BadFilesNameFileAndField)
     EXPECT_INPUT_ERROR(loadMovingAiMap(shortRow, 1.0), shortRow, "map", "row 1");
     const std::string fewRows = dir.write("e.map", "type octile\nheight 3\nwidth 2\nmap\n..\n..\n");
     EXPECT_INPUT_ERROR(loadMovingAiMap(fewRows, 1.0), fewRows, "map", "expected 3 rows");
+    const std::string badTerrain = dir.write("h.map", "type octile\nheight 2\nwidth 3\nmap\n...\n.X.\n");
+    EXPECT_INPUT_ERROR(loadMovingAiMap(badTerrain, 1.0), badTerrain, "map", "row 1 column 1: unknown terrain 'X'");
+    // Every Moving AI terrain letter loads: . G S passable, @ O T W blocked.
+    const OccupancyGrid terrain = loadMovingAiMap(dir.write("i.map", "type octile\nheight 1\nwidth 7\nmap\n.GS@OTW\n"), 1.0);
+    for (int x = 0; x < 7; ++x)
+        EXPECT_EQ(terrain.isOccupied(x, 0), x >= 3) << x;
     const std::string empty = dir.write("f.map", "");
     EXPECT_INPUT_ERROR(loadMovingAiMap(empty, 1.0), empty, "type", "header");
     const std::string good = dir.write("g.map", "type octile\r\nheight 1\r\nwidth 2\r\nmap\r\n.@\r\n");

@@ -58,7 +58,10 @@ namespace bgonav
             return int(n);
         }
 
+        /** \brief Moving AI's terrain: . G S passable; @ O out of bounds; T trees; W water (not passable from
+            land). Anything else is no Moving AI map and must not silently become an obstacle. */
         bool isPassable(char c) { return c == '.' || c == 'G' || c == 'S'; }
+        bool isTerrain(char c) { return isPassable(c) || c == '@' || c == 'O' || c == 'T' || c == 'W'; }
     }  // namespace
 
     OccupancyGrid loadMovingAiMap(const std::string &mapFile, double cellSize)
@@ -93,7 +96,13 @@ namespace bgonav
                                                      " cells, expected width " + std::to_string(width));
             const int gridRow = height - 1 - y;
             for (int x = 0; x < width; ++x)
+            {
+                if (!isTerrain(row[x]))
+                    throw InputError(mapFile, "map", "row " + std::to_string(y) + " column " + std::to_string(x) +
+                                                         ": unknown terrain '" + std::string(1, row[x]) +
+                                                         "' (expected . G S passable, @ O T W blocked)");
                 grid.occupied[std::size_t(gridRow) * width + x] = isPassable(row[x]) ? 0 : 1;
+            }
         }
         for (std::size_t i = 4 + std::size_t(height); i < lines.size(); ++i)
         {
