@@ -135,6 +135,8 @@ bgonav::BGORRT::Motion *bgonav::BGORRT::closingParent(Motion *goalSample, double
 bgonav::BGORRT::Motion *bgonav::BGORRT::approachParent(Motion *approach, const Eigen::Vector3d &goal, double mu)
 {
     const KinematicConstraints &kc = settings_.constraints();
+    if (!si_->satisfiesBounds(approach->state))
+        return nullptr;
     const Eigen::Vector3d point = position_->get(approach->state);
     nn_->nearestR(approach, mu, closingCandidates_);
     for (Motion *candidate : closingCandidates_)
@@ -148,7 +150,8 @@ void bgonav::BGORRT::sampleApproachPoint(ob::State *goalSample, double mu)
 {
     const KinematicConstraints &kc = settings_.constraints();
     const Eigen::Vector3d goal = position_->get(goalSample);
-    const double azimuth = rng_.uniformReal(-boost::math::constants::pi<double>(), boost::math::constants::pi<double>());
+    const double pi = boost::math::constants::pi<double>();
+    const double azimuth = rng_.uniformReal(-pi, pi);
     // Uniform over the directions whose elevation the climb limit allows (a band of the sphere).
     const double sinLimit = position_->dimension() < 3 ? 0. : kc.maxClimbAngle > 0. ? std::sin(kc.maxClimbAngle) : 1.;
     const double sinElevation = rng_.uniformReal(-sinLimit, sinLimit);
@@ -287,7 +290,7 @@ ob::PlannerStatus bgonav::BGORRT::solve(const ob::PlannerTerminationCondition &p
             }
         }
         ok = ok && !si_->equalStates(nmotion->state, dstate) && si_->satisfiesBounds(dstate) &&
-             edgeAllowed(nmotion, dstate, closingStep) && si_->checkMotion(nmotion->state, dstate);
+             edgeAllowed(nmotion, dstate, closingStep) && (approachStep || si_->checkMotion(nmotion->state, dstate));
         if (!ok)
         {
             schedule_.onFailure();

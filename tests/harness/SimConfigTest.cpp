@@ -113,7 +113,8 @@ TEST(SimConfig, BadInputNamesTheField)
 
 TEST(SimConfig, AThreeDimensionalScenarioIsRefusedNamingTheBounds)
 {
-    const std::string file = writeScenario("three_d", "bounds: [0, 0, 0, 10, 10, 10]\nstart: [1, 1, 1]\ngoal: [9, 9, 9]\n");
+    const std::string file =
+        writeScenario("three_d", "bounds: [0, 0, 0, 10, 10, 10]\nstart: [1, 1, 1]\ngoal: [9, 9, 9]\n");
     try
     {
         loadSimScenario(file);

@@ -210,7 +210,8 @@ TEST(MovingAiMap, BadFilesNameFileAndField)
     const std::string badTerrain = dir.write("h.map", "type octile\nheight 2\nwidth 3\nmap\n...\n.X.\n");
     EXPECT_INPUT_ERROR(loadMovingAiMap(badTerrain, 1.0), badTerrain, "map", "row 1 column 1: unknown terrain 'X'");
     // Every Moving AI terrain letter loads: . G S passable, @ O T W blocked.
-    const OccupancyGrid terrain = loadMovingAiMap(dir.write("i.map", "type octile\nheight 1\nwidth 7\nmap\n.GS@OTW\n"), 1.0);
+    const std::string letters = dir.write("i.map", "type octile\nheight 1\nwidth 7\nmap\n.GS@OTW\n");
+    const OccupancyGrid terrain = loadMovingAiMap(letters, 1.0);
     for (int x = 0; x < 7; ++x)
         EXPECT_EQ(terrain.isOccupied(x, 0), x >= 3) << x;
     const std::string empty = dir.write("f.map", "");

@@ -208,8 +208,10 @@ namespace bgonav::detail
                     }
                 }
                 if (!found)
-                    fail(path(key), "unknown key" + (closest.empty() ? std::string() : " (did you mean '" + closest + "'?)") +
-                                        "; expected one of: " + list);
+                {
+                    const std::string guess = closest.empty() ? "" : " (did you mean '" + closest + "'?)";
+                    fail(path(key), "unknown key" + guess + "; expected one of: " + list);
+                }
             }
         }
 

@@ -117,7 +117,8 @@ namespace bgonav
             the climb limit. */
         void sampleApproachPoint(ompl::base::State *goalSample, double mu);
         /** \brief Under kinematic limits: the nearest node within mu of an approach point that may step onto it
-            and from which the closing edge to goal would keep the turn limit, or nullptr. */
+            and from which the closing edge to goal would keep the turn limit, with the motion onto it checked, or
+            nullptr. */
         Motion *approachParent(Motion *approach, const Eigen::Vector3d &goal, double mu);
         void takeGoalTargets(bool force);
 
