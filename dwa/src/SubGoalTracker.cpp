@@ -10,6 +10,18 @@ namespace bgonav::dwa
 
     void SubGoalTracker::update(const Eigen::Vector2d &position)
     {
+        if (key_points_.empty())
+            return;
+        // Within reach of a later key point: the UAV is already that far along the route, and the key points
+        // before it are behind it. It can get there without taking them when it went round an obstacle on the
+        // other side, farther than pass_radius from its key point (measured: T5 seed 94 then turned back from
+        // 5 m before the goal toward a key point 40 m behind it and timed out).
+        for (std::size_t later = key_points_.size(); later-- > index_ + 1;)
+            if ((key_points_[later] - position).norm() <= reach_radius_)
+            {
+                index_ = later;
+                break;
+            }
         while (!atLast())
         {
             const Eigen::Vector2d &k = key_points_[index_];

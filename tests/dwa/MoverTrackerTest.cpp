@@ -227,9 +227,15 @@ TEST(MoverTracker, GapsInTheDetectionsTeachNoFalseEnds)
                 // A learnt end is a true end (within one period's travel).
                 const double a = k->axis.y();
                 if (k->lowIsEnd)
-                    EXPECT_TRUE(std::abs(k->low - (a > 0 ? 12.5 : -22.5)) <= 0.2 + 1e-9) << "trial " << trial << " step " << step << " low " << k->low << " axis " << a;
+                {
+                    EXPECT_TRUE(std::abs(k->low - (a > 0 ? 12.5 : -22.5)) <= 0.2 + 1e-9)
+                        << "trial " << trial << " step " << step << " low " << k->low << " axis " << a;
+                }
                 if (k->highIsEnd)
-                    EXPECT_TRUE(std::abs(k->high - (a > 0 ? 22.5 : -12.5)) <= 0.2 + 1e-9) << "trial " << trial << " step " << step << " high " << k->high << " axis " << a;
+                {
+                    EXPECT_TRUE(std::abs(k->high - (a > 0 ? 22.5 : -12.5)) <= 0.2 + 1e-9)
+                        << "trial " << trial << " step " << step << " high " << k->high << " axis " << a;
+                }
             }
             if (seenInARow < 3)
                 continue;  // velocity over a gap, then one period across a possible reversal

@@ -45,3 +45,25 @@ TEST(SubGoalTracker, APassedKeyPointWithinThePassRadiusIsNotChased)
     EXPECT_TRUE(before.advance());
     EXPECT_EQ(before.index(), 2u);
 }
+
+TEST(SubGoalTracker, ReachingALaterKeyPointSkipsTheOnesBehindIt)
+{
+    // The UAV went round an obstacle on the far side of key point (10, 0), 4 m from it (beyond the 2 m pass
+    // radius), and arrives at (10, 10): the next key point is (0, 10), not (10, 0) behind it.
+    SubGoalTracker t(1.0, 0.5, 2.0);
+    t.setKeyPoints({{0, 0}, {10, 0}, {10, 10}, {0, 10}, {0, 20}});
+    t.update({0, 0});
+    EXPECT_EQ(t.index(), 1u);
+    t.update({14, 5});
+    EXPECT_EQ(t.index(), 1u);
+    t.update({10.5, 10.5});
+    EXPECT_EQ(t.index(), 3u);
+    // Within reach of the goal itself, whatever the key point: the goal.
+    t.update({0.5, 19.5});
+    EXPECT_EQ(t.index(), 4u);
+    EXPECT_TRUE(t.atLast());
+    // No key points: nothing to do, and nothing breaks.
+    SubGoalTracker empty(1.0, 0.5);
+    empty.update({0, 0});
+    EXPECT_TRUE(empty.atLast());
+}
