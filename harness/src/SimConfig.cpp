@@ -83,11 +83,7 @@ namespace bgonav::harness
             for (const auto &kv : block)
             {
                 const std::string key = kv.first.as<std::string>();
-                bool ok = false;
-                for (const char *k : known)
-                    ok = ok || key == k;
-                if (!ok)
-                    throw InputError(r.file, name + "." + key, "unknown key");
+                requireKnownKey(r.file, name + "." + key, key, known);
             }
         }
 

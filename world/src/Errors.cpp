@@ -1,6 +1,8 @@
 #include "bgonav/world/Errors.h"
 
+#include <algorithm>
 #include <utility>
+#include <vector>
 
 namespace
 {
@@ -18,6 +20,25 @@ namespace
                 c = ' ';
         return text;
     }
+
+    std::size_t editDistance(const std::string &a, const std::string &b)
+    {
+        std::vector<std::size_t> row(b.size() + 1);
+        for (std::size_t j = 0; j <= b.size(); ++j)
+            row[j] = j;
+        for (std::size_t i = 1; i <= a.size(); ++i)
+        {
+            std::size_t diagonal = row[0];
+            row[0] = i;
+            for (std::size_t j = 1; j <= b.size(); ++j)
+            {
+                const std::size_t above = row[j];
+                row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+                diagonal = above;
+            }
+        }
+        return row[b.size()];
+    }
 }  // namespace
 
 bgonav::InputError::InputError(std::string file, std::string field, const std::string &message)
@@ -26,4 +47,26 @@ bgonav::InputError::InputError(std::string file, std::string field, const std::s
   , field_(std::move(field))
   , reason_(message)
 {
+}
+
+void bgonav::requireKnownKey(const std::string &file, const std::string &field, const std::string &key,
+                             std::initializer_list<const char *> known)
+{
+    for (const char *k : known)
+        if (key == k)
+            return;
+    std::string list, closest;
+    std::size_t closestEdits = 3;  // a likely typo is at most two edits away
+    for (const char *k : known)
+    {
+        list += (list.empty() ? "" : ", ") + std::string(k);
+        const std::size_t edits = editDistance(key, k);
+        if (edits < closestEdits)
+        {
+            closestEdits = edits;
+            closest = k;
+        }
+    }
+    const std::string guess = closest.empty() ? "" : " (did you mean '" + closest + "'?)";
+    throw InputError(file, field, "unknown key" + guess + "; expected one of: " + list);
 }

@@ -3,7 +3,6 @@
 // Private helpers: typed, validated access to YAML fields, every failure an InputError naming the
 // file and the full field path (e.g. "uav.radius", "boxes[3]").
 
-#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <string>
@@ -186,55 +185,14 @@ namespace bgonav::detail
             return YamlFields(file_, n, path(key) + ".");
         }
 
-        /** \brief Fails on the first key of this mapping that is not in `known`, listing the known keys and
-            naming the closest one when it is a likely typo (at most two edits). */
+        /** \brief Fails on the first key of this mapping that is not in `known` (requireKnownKey). */
         void rejectUnknownKeys(std::initializer_list<const char *> known) const
         {
             for (const auto &entry : node_)
-            {
-                const std::string key = entry.first.Scalar();
-                std::string list, closest;
-                std::size_t closestEdits = 3;
-                bool found = false;
-                for (const char *k : known)
-                {
-                    found = found || key == k;
-                    list += (list.empty() ? "" : ", ") + std::string(k);
-                    const std::size_t edits = editDistance(key, k);
-                    if (edits < closestEdits)
-                    {
-                        closestEdits = edits;
-                        closest = k;
-                    }
-                }
-                if (!found)
-                {
-                    const std::string guess = closest.empty() ? "" : " (did you mean '" + closest + "'?)";
-                    fail(path(key), "unknown key" + guess + "; expected one of: " + list);
-                }
-            }
+                requireKnownKey(file_, path(entry.first.Scalar()), entry.first.Scalar(), known);
         }
 
     private:
-        static std::size_t editDistance(const std::string &a, const std::string &b)
-        {
-            std::vector<std::size_t> row(b.size() + 1);
-            for (std::size_t j = 0; j <= b.size(); ++j)
-                row[j] = j;
-            for (std::size_t i = 1; i <= a.size(); ++i)
-            {
-                std::size_t diagonal = row[0];
-                row[0] = i;
-                for (std::size_t j = 1; j <= b.size(); ++j)
-                {
-                    const std::size_t above = row[j];
-                    row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-                    diagonal = above;
-                }
-            }
-            return row[b.size()];
-        }
-
         std::string file_;
         YAML::Node node_;
         std::string prefix_;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 
@@ -23,4 +24,10 @@ namespace bgonav
         std::string field_;
         std::string reason_;
     };
+
+    /** \brief Returns when key is one of `known`; otherwise throws InputError(file, field, "unknown key (did you
+        mean 'K'?); expected one of: ..."), naming the closest known key when it is at most two edits away. Every
+        reader of a configuration file calls it, so that a misspelt key never falls back to a default silently. */
+    void requireKnownKey(const std::string &file, const std::string &field, const std::string &key,
+                         std::initializer_list<const char *> known);
 }  // namespace bgonav
