@@ -114,16 +114,16 @@ bgonav::PlannerSettings bgonav::readPlannerSettings(const std::string &scenarioF
             throw InputError(scenarioFile, "planner." + key, "expected a single value");
         const std::string value = entry.second.as<std::string>();
         if (key == "name")
-            settings.name = value;
-        else if (parametersOfAnyPlanner().count(key))
-            settings.params[key] = value;
-        else
         {
-            const std::set<std::string> &known = parametersOfAnyPlanner();
+            settings.name = value;
+            continue;
+        }
+        const std::set<std::string> &known = parametersOfAnyPlanner();
+        if (!known.count(key))
             throw InputError(scenarioFile, "planner." + key,
                              "no planner has a parameter '" + key + "'; the planners' parameters are: " +
                                  joinNames({known.begin(), known.end()}));
-        }
+        settings.params[key] = value;
     }
     return settings;
 }
