@@ -157,8 +157,7 @@ void bgonav::validateBenchRequest(const BenchRequest &request)
                              "planner '" + planner + "' is not in --planners");
     if (request.runs == 0)
         throw InputError("", "--runs", "must be at least 1");
-    if (!(request.timeLimit > 0.0) || !std::isfinite(request.timeLimit))
-        throw InputError("", "--time-limit", "must be a positive number of seconds");
+    requireTimeLimit(request.timeLimit, "--time-limit");
     if (!(request.memoryLimit > 0.0) || !std::isfinite(request.memoryLimit))
         throw InputError("", "--memory-limit", "must be a positive number of MB");
     if (request.shard.count == 0 || request.shard.index >= request.shard.count)

@@ -1,5 +1,6 @@
 #include "bgonav/harness/BenchSetup.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <ompl/base/ScopedState.h>
@@ -139,6 +140,12 @@ void bgonav::applyPlannerParam(ob::Planner &planner, const std::string &plannerN
     if (!accepted)
         throw InputError(file, field, "planner '" + plannerName + "' refused the value '" + value + "'" +
                                           (why.empty() ? std::string() : ": " + why));
+}
+
+void bgonav::requireTimeLimit(double seconds, const std::string &field)
+{
+    if (!(seconds > 0.0) || !std::isfinite(seconds))
+        throw InputError("", field, "must be a positive number of seconds (finite)");
 }
 
 void bgonav::reseedOmpl(std::uint32_t seed)

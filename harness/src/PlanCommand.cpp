@@ -1,5 +1,4 @@
 // `bgonav plan`: global planning runs on a scenario, with a summary line per run, JSON and SVG output.
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -8,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bgonav/harness/BenchSetup.h"
 #include "bgonav/harness/Commands.h"
 #include "bgonav/harness/JsonOutput.h"
 #include "bgonav/harness/PlanRunner.h"
@@ -92,8 +92,7 @@ namespace
         request.defaultsSource = options.scenarioFile;
         request.params = bgonav::parseParamAssignments(options.params, "--param");
         request.timeLimit = options.timeLimit;
-        if (!(request.timeLimit > 0.0) || !std::isfinite(request.timeLimit))
-            throw bgonav::InputError("", "--time-limit", "expected a finite number of seconds > 0");
+        bgonav::requireTimeLimit(request.timeLimit, "--time-limit");
         if (options.seed < 1 || options.seed + options.runs - 1 > 0xffffffffLL)
             throw bgonav::InputError("", "--seed", "must be between 1 and 4294967295 for every run");
         if (!options.svgFile.empty() && (options.svgRun < 0 || options.svgRun >= options.runs))

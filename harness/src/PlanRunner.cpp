@@ -144,8 +144,7 @@ bgonav::PlanResult bgonav::PlanRunner::run(const PlanRequest &request, std::uint
 {
     if (seed == 0)
         throw InputError("", "seed", "must be at least 1 (OMPL cannot use seed 0)");
-    if (!(request.timeLimit > 0.0) || !std::isfinite(request.timeLimit))
-        throw InputError("", "time limit", "must be a positive number of seconds");
+    requireTimeLimit(request.timeLimit, "time limit");
 
     reseedOmpl(seed);
 

@@ -16,6 +16,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bgonav/harness/BenchSetup.h"
 #include "bgonav/harness/Commands.h"
 #include "bgonav/harness/GitDescribe.h"
 #include "bgonav/harness/Reproduce.h"
@@ -112,8 +113,7 @@ namespace bgonav::reproduce
         const long long runs = std::max(options.runsStatic, options.runsDynamic);
         if (options.seed < 1 || options.seed + runs - 1 > 0xffffffffLL)
             throw InputError("", "--seed", "must be between 1 and 4294967295 for every run");
-        if (!(options.timeLimit > 0.0))
-            throw InputError("", "--time-limit", "expected a time limit > 0 s");
+        requireTimeLimit(options.timeLimit, "--time-limit");
         for (const Table &t : thesisTables())
             if (!fs::is_regular_file(fs::path(options.mapsDir) / t.mapFile))
                 throw InputError("", "--maps", "no scenario '" + t.mapFile + "' in '" + options.mapsDir +

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <limits>
 
 #include "bgonav/dwa/KeyPoints.h"
 #include "bgonav/dwa/LocalPlanner.h"
+#include "bgonav/harness/BenchSetup.h"
 #include "bgonav/harness/OmplPathAdapter.h"
 #include "bgonav/harness/Simulation.h"
 #include "bgonav/world/Errors.h"
@@ -38,8 +38,7 @@ namespace bgonav::harness
             const PlannerSettings settings = readPlannerSettings(scenario_.scenario.file);
             plannerDefaults_ = settings.params;
         }
-        if (!(request_.globalTimeLimit > 0.0) || !std::isfinite(request_.globalTimeLimit))
-            throw InputError("", "--global-time", "expected a finite time limit > 0 (seconds)");
+        requireTimeLimit(request_.globalTimeLimit, "--global-time");
     }
 
     SimRunner::~SimRunner() = default;

@@ -162,7 +162,7 @@ TEST(PlanErrors, ATimeLimitThatIsNoPositiveFiniteNumberNamesTheOption)
     cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
     for (const char *value : {"-1", "0", "nan", "inf"})
         expectOneLineError(runTool(dir, std::string("plan ok.yaml --time-limit ") + value),
-                           {"--time-limit", "finite number of seconds > 0"});
+                           {"--time-limit", "must be a positive number of seconds (finite)"});
 }
 
 TEST(PlanErrors, AMisspeltScenarioKeyNamesTheKeyAndTheClosestKnownOne)

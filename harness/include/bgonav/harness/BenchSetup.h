@@ -44,4 +44,8 @@ namespace bgonav
         message: every RNG created afterwards (planners, samplers, simplifiers) depends only on this seed and on the
         order in which they are created. */
     void reseedOmpl(std::uint32_t seed);
+
+    /** \brief Throws InputError("", field, "must be a positive number of seconds (finite)") unless seconds is
+        finite and > 0: the one check of every per-run time limit (plan, sim, bench, reproduce). */
+    void requireTimeLimit(double seconds, const std::string &field);
 }  // namespace bgonav
