@@ -71,6 +71,21 @@ namespace bgonav::dwa
             return table;
         }
 
+        /** The on/off switches, set from 0 / 1 or false / true. */
+        const std::map<std::string, bool Config::*> &flags()
+        {
+            static const std::map<std::string, bool Config::*> table{
+                {"danger_ranges", &Config::danger_ranges},
+                {"replan_advance", &Config::replan_advance},
+                {"goal_approach", &Config::goal_approach},
+                {"safe_stop", &Config::safe_stop},
+                {"evade_closing", &Config::evade_closing},
+                {"turn_speed_cap", &Config::turn_speed_cap},
+                {"least_bad_fallback", &Config::least_bad_fallback},
+                {"safe_stop_movers", &Config::safe_stop_movers}};
+            return table;
+        }
+
         std::string text(double v)
         {
             std::ostringstream s;
@@ -166,20 +181,10 @@ namespace bgonav::dwa
             (name == "v_samples" ? config.v_samples : config.w_samples) = static_cast<int>(value);
             return;
         }
-        if (name == "danger_ranges" || name == "replan_advance" || name == "goal_approach" || name == "safe_stop" ||
-            name == "evade_closing" || name == "turn_speed_cap" || name == "least_bad_fallback" ||
-            name == "safe_stop_movers")
+        if (const auto flag = flags().find(name); flag != flags().end())
         {
             checkValue("", name, Kind::Flag, value);
-            bool &flag = name == "danger_ranges"    ? config.danger_ranges
-                         : name == "replan_advance" ? config.replan_advance
-                         : name == "goal_approach"  ? config.goal_approach
-                         : name == "safe_stop"      ? config.safe_stop
-                         : name == "turn_speed_cap" ? config.turn_speed_cap
-                         : name == "least_bad_fallback" ? config.least_bad_fallback
-                         : name == "safe_stop_movers" ? config.safe_stop_movers
-                                                    : config.evade_closing;
-            flag = value != 0.0;
+            config.*(flag->second) = value != 0.0;
             return;
         }
         if (name == "window")
@@ -232,10 +237,7 @@ namespace bgonav::dwa
         }
         if (used == 0 || used != value.size())
         {
-            if (name != "v_samples" && name != "w_samples" && name != "danger_ranges" && name != "replan_advance" &&
-                name != "goal_approach" && name != "safe_stop" && name != "evade_closing" &&
-                name != "turn_speed_cap" && name != "least_bad_fallback" && name != "safe_stop_movers" &&
-                fields().count(name) == 0)
+            if (name != "v_samples" && name != "w_samples" && flags().count(name) == 0 && fields().count(name) == 0)
                 throw InputError("", name, "unknown local planner parameter");
             throw InputError("", name, "expected a number, got '" + value + "'");
         }
@@ -245,9 +247,9 @@ namespace bgonav::dwa
     std::vector<std::string> parameterNames()
     {
         std::vector<std::string> names{"window", "normalization", "angular_change_reference", "mover_prediction", "method",
-                                       "v_samples", "w_samples", "danger_ranges", "replan_advance",
-                                       "goal_approach", "safe_stop", "evade_closing", "turn_speed_cap",
-                                       "least_bad_fallback", "safe_stop_movers"};
+                                       "v_samples", "w_samples"};
+        for (const auto &[name, member] : flags())
+            names.push_back(name);
         for (const auto &[name, field] : fields())
             names.push_back(name);
         return names;

@@ -189,12 +189,26 @@ namespace bgonav::dwa
         {
             // The tightest arc through the sub-goal tangent to the heading has radius d / (2 sin|bearing|);
             // flying it needs v <= w_max * radius. Behind the UAV the bound of a half turn (radius d / 2) holds.
+            // When the straight way back to the sub-goal is free, the turn must also fit where the UAV is: a
+            // circle of radius c / 2 tangent to the heading stays within the free disc of radius c (the UAV's
+            // clearance) around it, and c / 3 leaves slack for the speed it sheds as it turns in. Measured on
+            // T6: without this bound a UAV that faced down the corridor after a dodge flew on at 6 m/s (seed 16:
+            // 340 m flown for a 134 m path); at c / 2 the U-turn never cleared the wall; with a sub-goal behind
+            // the pillar, turning on the spot stalled the UAV against it (seed 94), hence the line-of-sight test.
             const double bearing = std::abs(wrapAngle(context.lineOfSightHeading - state.heading));
             const double sine = bearing < M_PI / 2.0 ? std::sin(bearing) : 1.0;
             const double distance = std::sqrt(sight.squaredNorm());
             if (sine > 1e-9)
             {
-                const double feasible = config_.max_yaw_rate * distance / (2.0 * sine);
+                double radius = distance / (2.0 * sine);
+                const double margin = config_.radius + config_.collision_margin;
+                if (bearing >= M_PI / 2.0 &&
+                    segmentKeepsClearance(position, context.subGoal, statics_, margin, config_.keypoint_check_step))
+                {
+                    const double room = statics_.distance(Eigen::Vector3d(position.x(), position.y(), 0.0)) - margin;
+                    radius = std::min(radius, std::max(0.0, room) / 3.0);
+                }
+                const double feasible = config_.max_yaw_rate * radius;
                 window.vMax = std::min(window.vMax, std::max(window.vMin, feasible));
             }
         }

@@ -1,7 +1,20 @@
 #include "bgonav/dwa/SubGoalTracker.h"
 
+#include <algorithm>
+
 namespace bgonav::dwa
 {
+    namespace
+    {
+        double distanceToSegment(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+        {
+            const Eigen::Vector2d ab = b - a;
+            const double lengthSquared = ab.squaredNorm();
+            const double t = lengthSquared > 0.0 ? std::clamp((p - a).dot(ab) / lengthSquared, 0.0, 1.0) : 0.0;
+            return (a + t * ab - p).norm();
+        }
+    }  // namespace
+
     void SubGoalTracker::setKeyPoints(std::vector<Eigen::Vector2d> keyPoints)
     {
         key_points_ = std::move(keyPoints);
@@ -22,6 +35,20 @@ namespace bgonav::dwa
                 index_ = later;
                 break;
             }
+        // Beside the next leg rather than the current one, and past the current key point along it: the UAV
+        // went round that key point (T5 seed 94 passed a pillar on the far side, 12 m from the key point, and
+        // turned back for it from 40 m on).
+        while (index_ > 0 && !atLast())
+        {
+            const Eigen::Vector2d &k = key_points_[index_];
+            const Eigen::Vector2d next = key_points_[index_ + 1] - k;
+            const double along = (position - k).dot(next);
+            if (along <= 0.0 || along >= next.squaredNorm() ||
+                distanceToSegment(position, k, key_points_[index_ + 1]) >=
+                    distanceToSegment(position, key_points_[index_ - 1], k))
+                break;
+            ++index_;
+        }
         while (!atLast())
         {
             const Eigen::Vector2d &k = key_points_[index_];

@@ -262,3 +262,49 @@ TEST(DwaController, ExtremeZoneEvadesAMoverClosingIn)
         EXPECT_DOUBLE_EQ(out.window.vMax, 0.0);
     }
 }
+
+namespace
+{
+    /** T6's UAV (6 m/s, pi/4 rad/s, 1 m/s^2) in a 14 m wide north-south corridor, flying south at 5.5 m/s
+        with its sub-goal 20 m north, behind it: T6 after a dodge. */
+    Config t6Uav()
+    {
+        Config c = makePreset("ea-dwa");
+        setParameter(c, "max_speed", 6.0);
+        setParameter(c, "max_yaw_rate", M_PI / 4.0);
+        setParameter(c, "max_accel", 1.0);
+        return c;
+    }
+    const BoxClearance kCorridor({{-10.0, -200.0, 0.0, 200.0}, {14.0, -200.0, 24.0, 200.0}});
+}  // namespace
+
+TEST(DwaController, TurnSpeedCapFitsAUTurnIntoTheRoomAroundTheUav)
+{
+    const Config c = t6Uav();
+    DwaController controller(c, kCorridor);
+    controller.setKeyPoints({{7.0, -1.0}, {7.0, 20.0}});
+    const UavState s{7.0, 0.0, -M_PI / 2.0, 1.0, 0.0};
+    const ControlOutput out = controller.step(s, {});
+    // Room 7 - 0.5 - 0.1 = 6.4 m: a circle of radius 6.4 / 3 m, flown at pi/4 * 6.4 / 3 = 1.68 m/s.
+    EXPECT_NEAR(out.window.vMax, M_PI / 4.0 * 6.4 / 3.0, 1e-9);
+    // The same state in the open: only the half turn to the sub-goal 20 m away caps, at pi/4 * 10 m/s.
+    BoxClearance open;
+    DwaController unbounded(c, open);
+    unbounded.setKeyPoints({{7.0, -1.0}, {7.0, 20.0}});
+    EXPECT_NEAR(unbounded.step(s, {}).window.vMax, 1.0 + c.max_accel * c.horizon, 1e-9);
+}
+
+TEST(DwaController, TurnsBackInsideACorridorInsteadOfFlyingOnAway)
+{
+    const Config c = t6Uav();
+    DwaController controller(c, kCorridor);
+    controller.setKeyPoints({{7.0, -1.0}, {7.0, 20.0}});
+    const test::SimResult r = test::simulate(controller, kCorridor, UavState{7.0, 0.0, -M_PI / 2.0, 5.5, 0.0}, 600);
+    EXPECT_TRUE(r.reached);
+    EXPECT_FALSE(r.collided);
+    double southmost = 0.0;
+    for (const UavState &s : r.states)
+        southmost = std::min(southmost, s.y);
+    // Braking alone from 5.5 m/s takes 15 m; turning in a 14 m corridor at that speed is not admissible.
+    EXPECT_GT(southmost, -25.0);
+}

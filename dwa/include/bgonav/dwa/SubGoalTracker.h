@@ -18,8 +18,10 @@ namespace bgonav::dwa
         void reset() { index_ = 0; }
 
         /** \brief Advances past every key point (except the last) within reach of position, or passed:
-            within passRadius and beyond the line through it perpendicular to its incoming leg. Within reach of
-            a later key point, the goal included, the ones before it are skipped too. */
+            within passRadius and beyond the line through it perpendicular to its incoming leg, or behind:
+            position is nearer the key point's outgoing leg than its incoming one and projects inside the
+            outgoing leg. Within reach of a later key point, the goal included, the ones before it are skipped
+            too. Never goes back. */
         void update(const Eigen::Vector2d &position);
         /** \brief Skips to the next key point; false when already at the last. */
         bool advance();
