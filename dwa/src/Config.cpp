@@ -80,6 +80,7 @@ namespace bgonav::dwa
                 {"goal_approach", &Config::goal_approach},
                 {"safe_stop", &Config::safe_stop},
                 {"evade_closing", &Config::evade_closing},
+                {"yield_to_movers", &Config::yield_to_movers},
                 {"turn_speed_cap", &Config::turn_speed_cap},
                 {"least_bad_fallback", &Config::least_bad_fallback},
                 {"safe_stop_movers", &Config::safe_stop_movers}};
@@ -160,6 +161,7 @@ namespace bgonav::dwa
             c.mover_uncertainty = 0.0;
             c.mover_prediction = MoverPrediction::ConstantVelocity;
             c.safe_stop_movers = false;
+            c.yield_to_movers = false;
             return c;
         }
         if (name == "apf")

@@ -104,6 +104,25 @@ namespace bgonav::dwa
         return candidates;
     }
 
+    std::size_t DwaController::yieldingChoice(const UavState &state, std::size_t best)
+    {
+        const Eigen::Vector2d subGoal = tracker_.current();
+        const double now = (subGoal - state.position()).norm();
+        auto endDistance = [&](std::size_t k) {
+            generator_.rollout(state, sample_v_[k], sample_w_[k], sample_hold_[k], forecasts_, scratch_);
+            const Pose2D &end = scratch_.poses.back();
+            return (subGoal - Eigen::Vector2d(end.x, end.y)).norm();
+        };
+        if (endDistance(best) < now)
+            return best;
+        std::size_t slowest = best;
+        for (std::size_t k = 0; k < sample_v_.size(); ++k)
+            if (sample_v_[k] < sample_v_[slowest] ||
+                (sample_v_[k] == sample_v_[slowest] && std::abs(sample_w_[k]) < std::abs(sample_w_[slowest])))
+                slowest = k;
+        return slowest;
+    }
+
     ControlOutput DwaController::step(const UavState &state, const std::vector<PerceivedObstacle> &movers)
     {
         const Eigen::Vector2d position = state.position();
@@ -281,6 +300,8 @@ namespace bgonav::dwa
         for (std::size_t k = 1; k < total_.size(); ++k)
             if (total_[k] > total_[best])
                 best = k;
+        if (config_.yield_to_movers && windowZone == DangerZone::Controllable && danger.closing && !evasive)
+            best = yieldingChoice(state, best);
 
         previous_v_ = sample_v_[best];
         previous_w_ = sample_w_[best];

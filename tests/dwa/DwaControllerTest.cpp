@@ -308,3 +308,44 @@ TEST(DwaController, TurnsBackInsideACorridorInsteadOfFlyingOnAway)
     // Braking alone from 5.5 m/s takes 15 m; turning in a 14 m corridor at that speed is not admissible.
     EXPECT_GT(southmost, -25.0);
 }
+
+namespace
+{
+    /** EA-DWA at (0, 0) with v = 1, sub-goal (10, 0), a 1 x 6 m mover 2.5 m ahead (within r1 = 3 m, outside
+        r2 = 2 m) closing in at 0.5 m/s. */
+    ControlOutput stepBesideAClosingMover(double heading, bool yield)
+    {
+        Config c = makePreset("ea-dwa");
+        setParameter(c, "yield_to_movers", yield ? 1.0 : 0.0);
+        BoxClearance free;
+        DwaController controller(c, free);
+        controller.setKeyPoints({{0, 0}, {10, 0}});
+        const PerceivedObstacle mover{{3.5, 0.0}, {0.5, 3.0}, {-0.5, 0.0}};
+        return controller.step(UavState{0, 0, heading, 1.0, 0.0}, {mover});
+    }
+
+    double endDistanceToSubGoal(const ControlOutput &out)
+    {
+        const Pose2D &end = out.chosen.poses.back();
+        return std::hypot(10.0 - end.x, end.y);
+    }
+}  // namespace
+
+TEST(DwaController, YieldsToAClosingMoverWhenTheBestChoiceMakesNoProgress)
+{
+    // Facing away (heading 2 rad), the best-scored rollout ends farther from the sub-goal than the UAV is:
+    // it would circle at the r1 speed cap. Yielding flies the slowest admissible sample instead.
+    const ControlOutput circling = stepBesideAClosingMover(2.0, false);
+    ASSERT_EQ(circling.zone, DangerZone::Controllable);
+    ASSERT_GT(endDistanceToSubGoal(circling), 10.0);
+    const ControlOutput yielding = stepBesideAClosingMover(2.0, true);
+    EXPECT_LT(yielding.targetV, circling.targetV);
+    EXPECT_LE(yielding.v, circling.v);
+    EXPECT_GT(yielding.admissible, 0u);
+    // Headed toward the sub-goal (heading 1.5 rad) the best rollout still ends nearer it: no yielding.
+    const ControlOutput progressing = stepBesideAClosingMover(1.5, false);
+    ASSERT_LT(endDistanceToSubGoal(progressing), 10.0);
+    const ControlOutput same = stepBesideAClosingMover(1.5, true);
+    EXPECT_EQ(same.targetV, progressing.targetV);
+    EXPECT_EQ(same.targetW, progressing.targetW);
+}

@@ -134,6 +134,10 @@ namespace bgonav::dwa
         /** \brief In the extreme zone, do not stop while the nearest mover is closing in (the stop would
             only wait for the hit); search the whole reachable window instead. */
         bool evade_closing{true};
+        /** \brief With a mover within r1, when the best candidate would end no nearer the sub-goal than the UAV
+            is now (the way is blocked), fly the admissible candidate that stops soonest instead: wait for the
+            mover to pass rather than circle at the capped speed, which the Vel term prefers. */
+        bool yield_to_movers{true};
 
         // Sub-goals
         double reach_radius{1.0};    ///< m, switch to the next key point within this distance

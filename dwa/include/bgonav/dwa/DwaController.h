@@ -43,6 +43,9 @@ namespace bgonav::dwa
         /** \brief Rolls out (v, w) held for `hold` sub-steps; if admissible, appends it and its critics' raw
             scores to the samples. scratch_ holds the rollout either way. */
         bool admit(const UavState &state, double v, double w, int hold);
+        /** \brief Config::yield_to_movers: best when its rollout ends nearer the sub-goal than the UAV is,
+            else the admissible sample with the lowest v (then the lowest |w|). */
+        std::size_t yieldingChoice(const UavState &state, std::size_t best);
         /** \brief Sub-steps of the last plan's hold phase left after one more control period. */
         int remainingHold() const;
 
