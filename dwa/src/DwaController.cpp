@@ -224,7 +224,7 @@ namespace bgonav::dwa
                 if (bearing >= M_PI / 2.0 &&
                     segmentKeepsClearance(position, context.subGoal, statics_, margin, config_.keypoint_check_step))
                 {
-                    const double room = statics_.distance(Eigen::Vector3d(position.x(), position.y(), 0.0)) - margin;
+                    const double room = staticClearance(statics_, position, margin);
                     radius = std::min(radius, std::max(0.0, room) / 3.0);
                 }
                 const double feasible = config_.max_yaw_rate * radius;

@@ -1,20 +1,9 @@
 #include "bgonav/dwa/SubGoalTracker.h"
 
-#include <algorithm>
+#include "bgonav/dwa/Geometry2D.h"
 
 namespace bgonav::dwa
 {
-    namespace
-    {
-        double distanceToSegment(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
-        {
-            const Eigen::Vector2d ab = b - a;
-            const double lengthSquared = ab.squaredNorm();
-            const double t = lengthSquared > 0.0 ? std::clamp((p - a).dot(ab) / lengthSquared, 0.0, 1.0) : 0.0;
-            return (a + t * ab - p).norm();
-        }
-    }  // namespace
-
     void SubGoalTracker::setKeyPoints(std::vector<Eigen::Vector2d> keyPoints)
     {
         key_points_ = std::move(keyPoints);
@@ -44,8 +33,8 @@ namespace bgonav::dwa
             const Eigen::Vector2d next = key_points_[index_ + 1] - k;
             const double along = (position - k).dot(next);
             if (along <= 0.0 || along >= next.squaredNorm() ||
-                distanceToSegment(position, k, key_points_[index_ + 1]) >=
-                    distanceToSegment(position, key_points_[index_ - 1], k))
+                pointSegmentDistance(position, k, key_points_[index_ + 1]) >=
+                    pointSegmentDistance(position, key_points_[index_ - 1], k))
                 break;
             ++index_;
         }

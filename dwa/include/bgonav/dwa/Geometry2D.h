@@ -36,6 +36,15 @@ namespace bgonav::dwa
         return std::sqrt(dx * dx + dy * dy);
     }
 
+    /** \brief Distance from point p to the segment a-b. */
+    inline double pointSegmentDistance(const Eigen::Vector2d &p, const Eigen::Vector2d &a, const Eigen::Vector2d &b)
+    {
+        const Eigen::Vector2d ab = b - a;
+        const double lengthSquared = ab.squaredNorm();
+        const double t = lengthSquared > 0.0 ? std::clamp((p - a).dot(ab) / lengthSquared, 0.0, 1.0) : 0.0;
+        return (a + t * ab - p).norm();
+    }
+
     /** \brief Surface-to-surface distance from a disc (p, radius) to a mover predicted at time t with
         the constant-velocity model; <= 0 means collision. */
     inline double moverClearance(const Eigen::Vector2d &p, double radius, const PerceivedObstacle &mover,
