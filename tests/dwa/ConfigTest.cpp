@@ -188,3 +188,32 @@ TEST(Config, SampleCountsTakeEffectInTheController)
     six.setKeyPoints({{0, 0}, {10, 0}});
     EXPECT_EQ(six.step(UavState{0, 0, 0, 1.0, 0.0}, {}).candidates, 21u);
 }
+
+TEST(Config, EverySwitchIsSetByItsOwnNameFromTrueFalseOrZeroOne)
+{
+    const std::vector<std::pair<std::string, bool Config::*>> switches{
+        {"danger_ranges", &Config::danger_ranges},         {"replan_advance", &Config::replan_advance},
+        {"goal_approach", &Config::goal_approach},         {"safe_stop", &Config::safe_stop},
+        {"evade_closing", &Config::evade_closing},         {"yield_to_movers", &Config::yield_to_movers},
+        {"turn_speed_cap", &Config::turn_speed_cap},       {"least_bad_fallback", &Config::least_bad_fallback},
+        {"safe_stop_movers", &Config::safe_stop_movers}};
+    for (const auto &[name, member] : switches)
+    {
+        Config c = makePreset("ea-dwa");
+        ASSERT_TRUE(c.*member) << name << " is on in ea-dwa";
+        setParameter(c, name, std::string("false"));
+        EXPECT_FALSE(c.*member) << name;
+        // Only the named switch changed.
+        for (const auto &[other, otherMember] : switches)
+            if (other != name)
+                EXPECT_TRUE(c.*otherMember) << name << " also changed " << other;
+        setParameter(c, name, std::string("1"));
+        EXPECT_TRUE(c.*member) << name;
+        setParameter(c, name, 0.0);
+        EXPECT_FALSE(c.*member) << name;
+        EXPECT_THROW(setParameter(c, name, std::string("yes")), bgonav::InputError) << name;
+        EXPECT_THROW(setParameter(c, name, 2.0), bgonav::InputError) << name;
+    }
+    EXPECT_FALSE(makePreset("dwa").yield_to_movers);
+    EXPECT_TRUE(makePreset("ea-dwa").yield_to_movers);
+}
