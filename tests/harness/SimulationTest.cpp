@@ -227,6 +227,35 @@ TEST(Simulation, EaDwaFliesT4AmongReversingShuttlesWithoutContact)
     }
 }
 
+TEST(Simulation, EaDwaFliesT6WithoutFlyingFarBeyondItsGlobalPath)
+{
+    // Seeds on which EA-DWA once flew 2.2-2.7 times its global path's length (a U-turn it could not make in
+    // the corridor, a key point it had gone round) and seed 7, which a yield without the closing test kept
+    // waiting for good beside a shuttling mover. All 100 seeds of T6 now stay within 1.33 times.
+    SimRequest request;
+    request.global = "bgo-rrt-connect";
+    request.local = "ea-dwa";
+    SimRunner runner(loadSimScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/t6_fusion_dynamic.yaml"), request);
+    const Simulation sim(runner.scenario(), runner.world());
+    for (std::uint64_t seed : {7, 16, 71, 74, 92, 97})
+    {
+        const RunResult r = runner.run(seed);
+        EXPECT_TRUE(r.success) << "seed " << seed << ": " << r.outcome;
+        ASSERT_GE(r.globalPath.size(), 2u) << "seed " << seed;
+        double planned = 0.0;
+        for (std::size_t i = 1; i < r.globalPath.size(); ++i)
+            planned += (r.globalPath[i] - r.globalPath[i - 1]).norm();
+        EXPECT_LE(r.pathLength, 1.5 * planned) << "seed " << seed << ": flew " << r.pathLength << " m for a "
+                                                << planned << " m path";
+        const std::vector<MovingObstacle> movers = sim.moversForSeed(seed);
+        double minClearance = 1e9;
+        for (std::size_t i = 1; i < r.trajectory.size(); ++i)
+            minClearance = std::min(minClearance, stepClearance(runner.scenario(), movers, r.trajectory[i - 1],
+                                                                r.trajectory[i]));
+        EXPECT_GT(minClearance, 1e-4) << "seed " << seed;
+    }
+}
+
 TEST(Simulation, AGlobalTimeLimitThatIsNoPositiveFiniteNumberIsRefusedUpFront)
 {
     const SimScenario scenario = loadSimScenario(writeScenario("limits", kOpen));
