@@ -197,7 +197,7 @@ namespace bgonav::dwa
         }
         const auto it = fields().find(name);
         if (it == fields().end())
-            throw InputError("", name, "unknown local planner parameter");
+            requireKnownKey("", name, name, parameterNames());
         checkValue("", name, it->second.kind, value);
         if (name == "r1" && value <= config.r2)
             throw InputError("", name, "expected r1 > r2 = " + text(config.r2) + ", got " + text(value));
@@ -239,8 +239,9 @@ namespace bgonav::dwa
         }
         if (used == 0 || used != value.size())
         {
-            if (name != "v_samples" && name != "w_samples" && flags().count(name) == 0 && fields().count(name) == 0)
-                throw InputError("", name, "unknown local planner parameter");
+            requireKnownKey("", name, name, parameterNames());
+            if (flags().count(name) != 0)
+                throw InputError("", name, "expected true or false (or 1 / 0), got '" + value + "'");
             throw InputError("", name, "expected a number, got '" + value + "'");
         }
         setParameter(config, name, number);

@@ -217,3 +217,26 @@ TEST(Config, EverySwitchIsSetByItsOwnNameFromTrueFalseOrZeroOne)
     EXPECT_FALSE(makePreset("dwa").yield_to_movers);
     EXPECT_TRUE(makePreset("ea-dwa").yield_to_movers);
 }
+
+TEST(Config, AMisspeltParameterNamesTheClosestOneAndASwitchSaysWhatItTakes)
+{
+    auto messageOf = [](auto &&call) {
+        try
+        {
+            call();
+        }
+        catch (const bgonav::InputError &e)
+        {
+            return std::string(e.what());
+        }
+        return std::string("<no throw>");
+    };
+    Config c = makePreset("ea-dwa");
+    const std::string misspelt = messageOf([&] { setParameter(c, "yield_to_mover", std::string("0")); });
+    EXPECT_NE(misspelt.find("did you mean 'yield_to_movers'?"), std::string::npos) << misspelt;
+    const std::string numeric = messageOf([&] { setParameter(c, "max_sped", 1.0); });
+    EXPECT_NE(numeric.find("did you mean 'max_speed'?"), std::string::npos) << numeric;
+    const std::string word = messageOf([&] { setParameter(c, "yield_to_movers", std::string("maybe")); });
+    EXPECT_NE(word.find("expected true or false (or 1 / 0), got 'maybe'"), std::string::npos) << word;
+    EXPECT_TRUE(c.yield_to_movers);
+}

@@ -49,24 +49,43 @@ bgonav::InputError::InputError(std::string file, std::string field, const std::s
 {
 }
 
+namespace
+{
+    template <class Keys>
+    [[noreturn]] void throwUnknownKey(const std::string &file, const std::string &field, const std::string &key,
+                                      const Keys &known)
+    {
+        std::string list, closest;
+        std::size_t closestEdits = 3;  // a likely typo is at most two edits away
+        for (const auto &k : known)
+        {
+            list += (list.empty() ? "" : ", ") + std::string(k);
+            const std::size_t edits = editDistance(key, k);
+            if (edits < closestEdits)
+            {
+                closestEdits = edits;
+                closest = k;
+            }
+        }
+        const std::string guess = closest.empty() ? "" : " (did you mean '" + closest + "'?)";
+        throw bgonav::InputError(file, field, "unknown key" + guess + "; expected one of: " + list);
+    }
+}  // namespace
+
 void bgonav::requireKnownKey(const std::string &file, const std::string &field, const std::string &key,
                              std::initializer_list<const char *> known)
 {
     for (const char *k : known)
         if (key == k)
             return;
-    std::string list, closest;
-    std::size_t closestEdits = 3;  // a likely typo is at most two edits away
-    for (const char *k : known)
-    {
-        list += (list.empty() ? "" : ", ") + std::string(k);
-        const std::size_t edits = editDistance(key, k);
-        if (edits < closestEdits)
-        {
-            closestEdits = edits;
-            closest = k;
-        }
-    }
-    const std::string guess = closest.empty() ? "" : " (did you mean '" + closest + "'?)";
-    throw InputError(file, field, "unknown key" + guess + "; expected one of: " + list);
+    throwUnknownKey(file, field, key, known);
+}
+
+void bgonav::requireKnownKey(const std::string &file, const std::string &field, const std::string &key,
+                             const std::vector<std::string> &known)
+{
+    for (const std::string &k : known)
+        if (key == k)
+            return;
+    throwUnknownKey(file, field, key, known);
 }

@@ -3,6 +3,7 @@
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace bgonav
 {
@@ -30,4 +31,7 @@ namespace bgonav
         reader of a configuration file calls it, so that a misspelt key never falls back to a default silently. */
     void requireKnownKey(const std::string &file, const std::string &field, const std::string &key,
                          std::initializer_list<const char *> known);
+    /** \brief As above, for a set of keys known only at run time (e.g. a module's parameter names). */
+    void requireKnownKey(const std::string &file, const std::string &field, const std::string &key,
+                         const std::vector<std::string> &known);
 }  // namespace bgonav
