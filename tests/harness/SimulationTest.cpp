@@ -68,6 +68,36 @@ sim: {dt: 0.1, goal_tolerance: 0.3, time_limit: 60}
         }
         return best;
     }
+
+    /** Smallest stepClearance over a whole run, against the movers of its seed. */
+    double runClearance(const SimRunner &runner, const Simulation &sim, const RunResult &r)
+    {
+        const std::vector<MovingObstacle> movers = sim.moversForSeed(r.seed);
+        double minClearance = 1e9;
+        for (std::size_t i = 1; i < r.trajectory.size(); ++i)
+            minClearance = std::min(minClearance, stepClearance(runner.scenario(), movers, r.trajectory[i - 1],
+                                                                r.trajectory[i]));
+        return minClearance;
+    }
+
+    /** The closed-loop runner of a scenario in maps/, and its simulator for the movers' true motion. */
+    struct MapRunner
+    {
+        MapRunner(const std::string &map, const std::string &global)
+          : runner(loadSimScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/" + map), request(global))
+          , sim(runner.scenario(), runner.world())
+        {
+        }
+        static SimRequest request(const std::string &global)
+        {
+            SimRequest r;
+            r.global = global;
+            r.local = "ea-dwa";
+            return r;
+        }
+        SimRunner runner;
+        Simulation sim;
+    };
 }  // namespace
 
 TEST(Simulation, OpenScenarioReachesTheGoalWithoutContactCheckedStepByStep)
@@ -204,24 +234,15 @@ sim: {dt: 0.1, time_limit: 12, stop_on_collision: STOP}
 // movers must keep every run free of contact (counted by the simulator's swept check) and bring it to the goal.
 TEST(Simulation, EaDwaFliesT4AmongReversingShuttlesWithoutContact)
 {
-    SimRequest request;
-    request.global = "none";
-    request.local = "ea-dwa";
-    SimRunner runner(loadSimScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/t4_dynamic_small.yaml"), request);
-    const Simulation sim(runner.scenario(), runner.world());
+    MapRunner t4("t4_dynamic_small.yaml", "none");
     for (std::uint64_t seed = 1; seed <= 8; ++seed)
     {
-        const RunResult r = runner.run(seed);
+        const RunResult r = t4.runner.run(seed);
         EXPECT_EQ(r.collisions, 0) << "seed " << seed;
         EXPECT_TRUE(r.success) << "seed " << seed << ": " << r.outcome;
         // Checked independently of the simulator: every flown step against the movers' true motion, and the end.
         ASSERT_GE(r.trajectory.size(), 2u);
-        const std::vector<MovingObstacle> movers = sim.moversForSeed(seed);
-        double minClearance = 1e9;
-        for (std::size_t i = 1; i < r.trajectory.size(); ++i)
-            minClearance = std::min(minClearance, stepClearance(runner.scenario(), movers, r.trajectory[i - 1],
-                                                                r.trajectory[i]));
-        EXPECT_GT(minClearance, 1e-4) << "seed " << seed;
+        EXPECT_GT(runClearance(t4.runner, t4.sim, r), 1e-4) << "seed " << seed;
         const auto &last = r.trajectory.back();
         EXPECT_LE(std::hypot(last.x - 10.0, last.y - 8.0), 0.3 + 1e-9) << "seed " << seed;
     }
@@ -232,14 +253,10 @@ TEST(Simulation, EaDwaFliesT6WithoutFlyingFarBeyondItsGlobalPath)
     // Seeds on which EA-DWA once flew 2.2-2.7 times its global path's length (a U-turn it could not make in
     // the corridor, a key point it had gone round) and seed 7, which a yield without the closing test kept
     // waiting for good beside a shuttling mover. All 100 seeds of T6 now stay within 1.33 times.
-    SimRequest request;
-    request.global = "bgo-rrt-connect";
-    request.local = "ea-dwa";
-    SimRunner runner(loadSimScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/t6_fusion_dynamic.yaml"), request);
-    const Simulation sim(runner.scenario(), runner.world());
+    MapRunner t6("t6_fusion_dynamic.yaml", "bgo-rrt-connect");
     for (std::uint64_t seed : {7, 16, 71, 74, 92, 97})
     {
-        const RunResult r = runner.run(seed);
+        const RunResult r = t6.runner.run(seed);
         EXPECT_TRUE(r.success) << "seed " << seed << ": " << r.outcome;
         ASSERT_GE(r.globalPath.size(), 2u) << "seed " << seed;
         double planned = 0.0;
@@ -247,12 +264,7 @@ TEST(Simulation, EaDwaFliesT6WithoutFlyingFarBeyondItsGlobalPath)
             planned += (r.globalPath[i] - r.globalPath[i - 1]).norm();
         EXPECT_LE(r.pathLength, 1.5 * planned) << "seed " << seed << ": flew " << r.pathLength << " m for a "
                                                 << planned << " m path";
-        const std::vector<MovingObstacle> movers = sim.moversForSeed(seed);
-        double minClearance = 1e9;
-        for (std::size_t i = 1; i < r.trajectory.size(); ++i)
-            minClearance = std::min(minClearance, stepClearance(runner.scenario(), movers, r.trajectory[i - 1],
-                                                                r.trajectory[i]));
-        EXPECT_GT(minClearance, 1e-4) << "seed " << seed;
+        EXPECT_GT(runClearance(t6.runner, t6.sim, r), 1e-4) << "seed " << seed;
     }
 }
 
