@@ -197,7 +197,11 @@ namespace bgonav::dwa
         }
         const auto it = fields().find(name);
         if (it == fields().end())
+        {
             requireKnownKey("", name, name, parameterNames());
+            // Known, but neither a number nor a switch: one of the choices (normalization, method, ...).
+            throw InputError("", name, "expected one of its choices (a word), got the number " + text(value));
+        }
         checkValue("", name, it->second.kind, value);
         if (name == "r1" && value <= config.r2)
             throw InputError("", name, "expected r1 > r2 = " + text(config.r2) + ", got " + text(value));

@@ -239,4 +239,13 @@ TEST(Config, AMisspeltParameterNamesTheClosestOneAndASwitchSaysWhatItTakes)
     const std::string word = messageOf([&] { setParameter(c, "yield_to_movers", std::string("maybe")); });
     EXPECT_NE(word.find("expected true or false (or 1 / 0), got 'maybe'"), std::string::npos) << word;
     EXPECT_TRUE(c.yield_to_movers);
+    // A choice given as a number names the field and changes nothing.
+    for (const char *choice : {"normalization", "angular_change_reference", "mover_prediction", "method"})
+    {
+        const std::string message = messageOf([&] { setParameter(c, choice, 1.0); });
+        EXPECT_NE(message.find("expected one of its choices (a word), got the number 1"), std::string::npos)
+            << choice << ": " << message;
+    }
+    EXPECT_EQ(c.normalization, makePreset("ea-dwa").normalization);
+    EXPECT_EQ(c.method, Method::Dwa);
 }
