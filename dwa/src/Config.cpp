@@ -78,6 +78,7 @@ namespace bgonav::dwa
                 {"danger_ranges", &Config::danger_ranges},
                 {"replan_advance", &Config::replan_advance},
                 {"goal_approach", &Config::goal_approach},
+                {"arrival_heading", &Config::arrival_heading},
                 {"safe_stop", &Config::safe_stop},
                 {"evade_closing", &Config::evade_closing},
                 {"yield_to_movers", &Config::yield_to_movers},
@@ -157,6 +158,7 @@ namespace bgonav::dwa
             c.replan_advance = false;
             c.turn_speed_cap = false;
             c.heading_lookahead = 0.0;
+            c.arrival_heading = false;
             c.least_bad_fallback = false;
             c.mover_uncertainty = 0.0;
             c.mover_prediction = MoverPrediction::ConstantVelocity;

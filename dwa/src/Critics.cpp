@@ -28,8 +28,22 @@ namespace bgonav::dwa
         return route.back();
     }
 
+    bool HeadingCritic::arrives(const Trajectory &trajectory) const
+    {
+        if (arrival_radius_ <= 0.0)
+            return false;
+        const Eigen::Vector2d goal = context_.route.empty() ? context_.subGoal : context_.route.back();
+        const double r2 = arrival_radius_ * arrival_radius_;
+        return std::any_of(trajectory.poses.begin(), trajectory.poses.end(), [&](const Pose2D &p)
+                           { return (Eigen::Vector2d(p.x, p.y) - goal).squaredNorm() <= r2; });
+    }
+
     double HeadingCritic::scoreTrajectory(const Trajectory &trajectory) const
     {
+        // The flight ends at the goal: the end pose of a rollout that gets there (beyond it, facing back) is
+        // never flown.
+        if (arrives(trajectory))
+            return 1.0;
         const Pose2D &end = trajectory.poses.back();
         const Eigen::Vector2d goal = target(Eigen::Vector2d(end.x, end.y));
         const double dx = goal.x() - end.x;

@@ -16,7 +16,9 @@ namespace bgonav::dwa
         if (config_.velocity_weight > 0.0)
             critics_.push_back(std::make_unique<VelocityCritic>(config_.velocity_weight, config_.max_speed));
         if (config_.heading_weight > 0.0)
-            critics_.push_back(std::make_unique<HeadingCritic>(config_.heading_weight, config_.heading_lookahead));
+            critics_.push_back(std::make_unique<HeadingCritic>(
+                config_.heading_weight, config_.heading_lookahead,
+                config_.arrival_heading ? config_.goal_tolerance : 0.0));
         if (config_.angular_change_weight > 0.0)
             critics_.push_back(std::make_unique<AngularChangeCritic>(config_.angular_change_weight,
                                                                      config_.angular_change_reference));

@@ -37,6 +37,8 @@ TEST(Config, DwaPresetIsTheClassicForm)
     EXPECT_FALSE(c.danger_ranges);
     EXPECT_DOUBLE_EQ(c.heading_weight, 0.05);
     EXPECT_DOUBLE_EQ(c.velocity_weight, 0.35);
+    EXPECT_FALSE(c.arrival_heading);  // classic Heading scores the end pose only
+    EXPECT_TRUE(makePreset("ea-dwa").arrival_heading);
     EXPECT_EQ(makePreset("apf").method, Method::Apf);
 }
 

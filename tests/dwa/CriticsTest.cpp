@@ -42,6 +42,35 @@ TEST(Critics, HeadingScoresTheEndPoseAgainstTheSubGoalBearing)
     EXPECT_NEAR(critic.scoreTrajectory(straight(1, 0, 0)), 0.0, 1e-12);
 }
 
+TEST(Critics, HeadingGivesARolloutThatArrivesAtTheGoalItsBestScore)
+{
+    // The route ends at the goal (2, 0); the rollout passes through it and ends beyond it, facing away.
+    CriticContext context = towards(2.0, 0.0);
+    context.route = {{0.0, 0.0}, {2.0, 0.0}};
+    Trajectory through;
+    through.poses = {{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {2.0, 0.1, 0.0}, {3.0, 0.5, 0.5}};
+    Trajectory wide = through;
+    for (Pose2D &p : wide.poses)
+        p.y += 1.5;  // passes 1.5 m beside the goal
+
+    HeadingCritic classic(0.05, 0.0, 0.0);
+    classic.prepare(context);
+    EXPECT_LT(classic.scoreTrajectory(through), 0.5);  // end pose (3, 0.5) faces away from the goal behind it
+    EXPECT_FALSE(classic.arrives(through));
+
+    HeadingCritic arriving(0.05, 0.0, 1.0);
+    arriving.prepare(context);
+    EXPECT_TRUE(arriving.arrives(through));
+    EXPECT_DOUBLE_EQ(arriving.scoreTrajectory(through), 1.0);
+    EXPECT_FALSE(arriving.arrives(wide));
+    EXPECT_DOUBLE_EQ(arriving.scoreTrajectory(wide), classic.scoreTrajectory(wide));
+
+    // Only the route's last point is the goal: passing through an intermediate sub-goal is not arriving.
+    context.route = {{0.0, 0.0}, {2.0, 0.0}, {2.0, 10.0}};
+    arriving.prepare(context);
+    EXPECT_FALSE(arriving.arrives(through));
+}
+
 TEST(Critics, ClearanceIsCappedAndScaledToOne)
 {
     ClearanceCritic critic(0.05, 3.0);

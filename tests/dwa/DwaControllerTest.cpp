@@ -4,6 +4,7 @@
 
 #include "TestWorlds.h"
 #include "bgonav/dwa/DwaController.h"
+#include "bgonav/dwa/Geometry2D.h"
 
 using namespace bgonav::dwa;
 using bgonav::dwa::test::BoxClearance;
@@ -307,6 +308,39 @@ TEST(DwaController, TurnsBackInsideACorridorInsteadOfFlyingOnAway)
         southmost = std::min(southmost, s.y);
     // Braking alone from 5.5 m/s takes 15 m; turning in a 14 m corridor at that speed is not admissible.
     EXPECT_GT(southmost, -25.0);
+}
+
+namespace
+{
+    /** Total |yaw change| on T6's last leg until the goal is reached, in the open: from where seed 1 was 13.4 m
+        from the goal at 4.2 m/s, 27 deg right of the bearing to it (where its rollouts begin to reach the goal). */
+    double turningOnTheWayIntoTheGoal(bool arrivalHeading)
+    {
+        Config c = t6Uav();
+        setParameter(c, "goal_tolerance", 1.0);
+        setParameter(c, "arrival_heading", arrivalHeading ? 1.0 : 0.0);
+        BoxClearance open;
+        DwaController controller(c, open);
+        controller.setKeyPoints({{56.24, 78.09}, {50.0, 90.0}});
+        const test::SimResult r =
+            test::simulate(controller, open, UavState{56.24, 78.09, 91.0 * M_PI / 180.0, 4.2, 0.0}, 400);
+        EXPECT_TRUE(r.reached);
+        double turning = 0.0;
+        for (std::size_t i = 1; i < r.states.size(); ++i)
+            turning += std::abs(wrapAngle(r.states[i].heading - r.states[i - 1].heading));
+        return turning * 180.0 / M_PI;
+    }
+}  // namespace
+
+TEST(DwaController, FliesIntoTheGoalInsteadOfCirclingIt)
+{
+    // Without arrival_heading the rollouts that pass through the goal end beyond it, facing away, and score
+    // worst on Heading: the UAV curves in and goes round the goal before it gets within tolerance.
+    const double circling = turningOnTheWayIntoTheGoal(false);
+    const double arriving = turningOnTheWayIntoTheGoal(true);
+    EXPECT_GT(circling, 120.0);
+    // Turning onto the arc through the goal takes twice the 27 deg bearing error.
+    EXPECT_LT(arriving, 60.0) << "circling: " << circling;
 }
 
 namespace

@@ -108,6 +108,11 @@ namespace bgonav::dwa
             the last key point; 0 scores against the sub-goal itself (classic). A rollout that overshoots a
             sub-goal is then asked to face the next leg instead of turning back. */
         double heading_lookahead{2.0};
+        /** \brief Heading gives its best score to a rollout that comes within goal_tolerance of the last key
+            point: the flight ends there, so the heading at the rollout's end (past the goal, facing back to it)
+            says nothing. Without it the straight rollouts near the goal overshoot it and score worst, so the
+            UAV curves in and circles the goal. Off in the `dwa` preset (classic: the end pose only). */
+        bool arrival_heading{true};
         /** \brief When no candidate is admissible, fly the one whose first predicted contact is latest (then
             the slowest) instead of braking straight ahead: with bounded deceleration a straight stop may
             not end short of the obstacle, a braking turn may. Off in the `dwa` preset (classic: brake). */

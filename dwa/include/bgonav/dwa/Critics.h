@@ -47,19 +47,24 @@ namespace bgonav::dwa
         double scale_;
     };
 
-    /** \brief Heading = 1 - |angle from the predicted end pose's heading to the bearing of the sub-goal| / pi. */
+    /** \brief Heading = 1 - |angle from the predicted end pose's heading to the bearing of the sub-goal| / pi;
+        1 for a rollout that arrives: one that comes within arrivalRadius of the route's last point (0: never). */
     class HeadingCritic : public TrajectoryCritic
     {
     public:
-        explicit HeadingCritic(double scale, double lookahead = 0.0)
-          : TrajectoryCritic("Heading", scale), lookahead_(lookahead) {}
+        explicit HeadingCritic(double scale, double lookahead = 0.0, double arrivalRadius = 0.0)
+          : TrajectoryCritic("Heading", scale), lookahead_(lookahead), arrival_radius_(arrivalRadius) {}
         double scoreTrajectory(const Trajectory &trajectory) const override;
         /** \brief The point the end pose p is scored against: the sub-goal when lookahead is 0, else the point
             lookahead metres along the route beyond p's projection on the current leg. */
         Eigen::Vector2d target(const Eigen::Vector2d &p) const;
 
+        /** \brief The rollout comes within arrivalRadius of the route's last point (the goal). */
+        bool arrives(const Trajectory &trajectory) const;
+
     private:
         double lookahead_;
+        double arrival_radius_;
     };
 
     /** \brief Dist = min clearance along the rollout (already capped by the generator) / cap. */
