@@ -28,12 +28,13 @@
 // use the whole budget); the one-shot planners get the budget as their time limit.
 //
 // usage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--problem TEXT] [--one-shot-only]
-//                          [--held-out] [--bgo-param KEY=VALUE]... [--out FILE.md]
+//                          [--held-out | --validation] [--bgo-param KEY=VALUE]... [--out FILE.md]
 //   defaults: 50 runs, budget 5 s, seed 1, two problems per Moving AI map. --quick: at most 5 runs and 1 s, one
 //   problem per Moving AI map. --problem: only problems whose label contains TEXT; --one-shot-only: leave out
 //   RRT* and BIT* (which use the whole budget; best known then comes from the references and the one-shot rows);
 //   --held-out: instead, problems the large-map setting was not chosen on (the third AcrosstheCape query of the
-//   largest bucket, two of arena2's and two of AR0011SR's largest bucket); --bgo-param: a parameter of the first
+//   largest bucket, two of arena2's and two of AR0011SR's largest bucket); --validation: instead, maps no setting
+//   was chosen on (two queries of the largest bucket of Berlin_0_256, 8room_000, random512-10-0); --bgo-param: a parameter of the first
 //   BGO-RRT-Connect row over the scenario's (repeatable; the row's label says so). --out writes the markdown
 //   fragment (docs/anytime.md; `bgonav reproduce` includes it).
 #include <algorithm>
@@ -270,7 +271,7 @@ namespace
     {
         std::cerr << "anytime_benchmark: " << error
                   << "\nusage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--problem TEXT] "
-                     "[--one-shot-only] [--held-out] [--bgo-param KEY=VALUE]... [--out FILE.md]\n";
+                     "[--one-shot-only] [--held-out | --validation] [--bgo-param KEY=VALUE]... [--out FILE.md]\n";
         return 2;
     }
 } // namespace
@@ -282,7 +283,7 @@ int main(int argc, char **argv)
     std::uint32_t seed = 1;
     bool quick = false;
     std::string outFile, problemFilter;
-    bool oneShotOnly = false, heldOut = false;
+    bool oneShotOnly = false, heldOut = false, validation = false;
     std::vector<std::string> bgoAssignments;
     for (int i = 1; i < argc; ++i)
     {
@@ -304,6 +305,8 @@ int main(int argc, char **argv)
             oneShotOnly = true;
         else if (arg == "--held-out")
             heldOut = true;
+        else if (arg == "--validation")
+            validation = true;
         else if (arg == "--bgo-param" && hasValue)
             bgoAssignments.emplace_back(argv[++i]);
         else
@@ -311,6 +314,8 @@ int main(int argc, char **argv)
     }
     if (runs < 1)
         return usage("--runs must be at least 1");
+    if (heldOut && validation)
+        return usage("--held-out and --validation are two different problem sets; give one");
     if (!(budget > 0.))
         return usage("--budget must be positive");
     if (seed < 1)
@@ -336,7 +341,21 @@ int main(int argc, char **argv)
     std::vector<Problem> problems;
     try
     {
-        if (heldOut)
+        if (validation)
+        {
+            // Maps no setting of BGO-RRT-Connect was chosen on (explore_detour included): a street map, a map of
+            // rooms and a random one, two queries of each largest bucket (octile optimum as the reference).
+            for (auto &p : anytime::movingAiProblems("Berlin_0_256 (validation)", "street/Berlin_0_256.map",
+                                                     "street/Berlin_0_256.map.scen", false, 2, 0, false))
+                problems.push_back(p);
+            for (auto &p : anytime::movingAiProblems("8room_000 (validation)", "room/8room_000.map",
+                                                     "room/8room_000.map.scen", false, 2, 0, false))
+                problems.push_back(p);
+            for (auto &p : anytime::movingAiProblems("random512-10-0 (validation)", "random/random512-10-0.map",
+                                                     "random/random512-10-0.map.scen", false, 2, 0, false))
+                problems.push_back(p);
+        }
+        else if (heldOut)
         {
             // Problems the large-map setting was not chosen on: the third (last) AcrosstheCape query of the largest
             // bucket and two other large maps (octile optimum as the reference there, an upper bound; their

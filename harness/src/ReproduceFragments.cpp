@@ -37,6 +37,8 @@ namespace bgonav::reproduce
              "anytime_benchmark --out " + dir + "/anytime.md"},
             {"anytime_heldout.md", "Anytime on held-out problems: the large-map setting where it was not chosen",
              "anytime_benchmark --held-out --runs 20 --out " + dir + "/anytime_heldout.md"},
+            {"anytime_validation.md", "Anytime on validation maps: maps no setting was chosen on",
+             "anytime_benchmark --validation --runs 20 --out " + dir + "/anytime_validation.md"},
         };
     }
 
