@@ -146,7 +146,8 @@ void bgonav::validateBenchRequest(const BenchRequest &request)
             std::string list;
             for (const auto &k : known)
                 list += (list.empty() ? "" : ", ") + k;
-            throw InputError("", "--planners", "unknown planner '" + name + "'; expected one of: " + list);
+            throw InputError("", "--planners",
+                             "unknown planner '" + name + "'" + didYouMean(name, known) + "; expected one of: " + list);
         }
         if (!seen.insert(name).second)
             throw InputError("", "--planners", "planner '" + name + "' is listed twice");

@@ -118,7 +118,8 @@ void bgonav::applyPlannerParam(ob::Planner &planner, const std::string &plannerN
         for (const auto &name : names)
             list += (list.empty() ? "" : ", ") + name;
         throw InputError(file, field,
-                         "planner '" + plannerName + "' has no parameter '" + key + "'; its parameters are: " + list);
+                         "planner '" + plannerName + "' has no parameter '" + key + "'" + didYouMean(key, names) +
+                             "; its parameters are: " + list);
     }
     if (readsAsNumber(params[key].getValue()) && !readsAsNumber(value))
         throw InputError(file, field, "expected a number, got '" + value + "'");

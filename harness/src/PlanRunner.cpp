@@ -120,9 +120,12 @@ bgonav::PlannerSettings bgonav::readPlannerSettings(const std::string &scenarioF
         }
         const std::set<std::string> &known = parametersOfAnyPlanner();
         if (!known.count(key))
+        {
+            const std::vector<std::string> names(known.begin(), known.end());
             throw InputError(scenarioFile, "planner." + key,
-                             "no planner has a parameter '" + key + "'; the planners' parameters are: " +
-                                 joinNames({known.begin(), known.end()}));
+                             "no planner has a parameter '" + key + "'" + didYouMean(key, names) +
+                                 "; the planners' parameters are: " + joinNames(names));
+        }
         settings.params[key] = value;
     }
     return settings;

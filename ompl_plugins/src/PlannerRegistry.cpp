@@ -60,8 +60,10 @@ ob::PlannerPtr bgonav::allocatePlanner(const std::string &name, const ob::SpaceI
     for (const auto &entry : plannerTable())
         if (entry.name == name)
             return entry.allocate(si);
+    const std::vector<std::string> names = plannerNames();
     std::string expected;
-    for (const auto &n : plannerNames())
+    for (const auto &n : names)
         expected += (expected.empty() ? "" : ", ") + n;
-    throw InputError("", "planner", "unknown planner '" + name + "'; expected one of: " + expected);
+    throw InputError("", "planner", "unknown planner '" + name + "'" + didYouMean(name, names) + "; expected one of: " +
+                                        expected);
 }

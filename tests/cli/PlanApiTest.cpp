@@ -160,7 +160,9 @@ TEST(PlannerSettings, AKeyOfAnotherPlannerIsKeptAndAKeyOfNoPlannerIsAnError)
     {
         EXPECT_EQ(e.file(), dir.file("typo.yaml"));
         EXPECT_EQ(e.field(), "planner.rnage");
-        EXPECT_NE(std::string(e.what()).find("no planner has a parameter 'rnage'"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("no planner has a parameter 'rnage' (did you mean 'range'?)"),
+                  std::string::npos)
+            << e.what();
         EXPECT_NE(std::string(e.what()).find(", range,"), std::string::npos) << e.what();
     }
 }

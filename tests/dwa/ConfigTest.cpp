@@ -198,7 +198,7 @@ TEST(Config, EverySwitchIsSetByItsOwnNameFromTrueFalseOrZeroOne)
         {"goal_approach", &Config::goal_approach},         {"safe_stop", &Config::safe_stop},
         {"evade_closing", &Config::evade_closing},         {"yield_to_movers", &Config::yield_to_movers},
         {"turn_speed_cap", &Config::turn_speed_cap},       {"least_bad_fallback", &Config::least_bad_fallback},
-        {"safe_stop_movers", &Config::safe_stop_movers}};
+        {"safe_stop_movers", &Config::safe_stop_movers},   {"arrival_heading", &Config::arrival_heading}};
     for (const auto &[name, member] : switches)
     {
         Config c = makePreset("ea-dwa");
@@ -207,8 +207,12 @@ TEST(Config, EverySwitchIsSetByItsOwnNameFromTrueFalseOrZeroOne)
         EXPECT_FALSE(c.*member) << name;
         // Only the named switch changed.
         for (const auto &[other, otherMember] : switches)
+        {
             if (other != name)
+            {
                 EXPECT_TRUE(c.*otherMember) << name << " also changed " << other;
+            }
+        }
         setParameter(c, name, std::string("1"));
         EXPECT_TRUE(c.*member) << name;
         setParameter(c, name, 0.0);

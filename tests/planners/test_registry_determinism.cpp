@@ -57,6 +57,17 @@ TEST(PlannerRegistry, UnknownNameIsAnInputErrorListingTheChoices)
                   std::string::npos)
             << e.what();
     }
+    try
+    {
+        bgonav::allocatePlanner("bgo-rrt-conect", si);
+        FAIL() << "no exception";
+    }
+    catch (const bgonav::InputError &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("unknown planner 'bgo-rrt-conect' (did you mean 'bgo-rrt-connect'?)"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 namespace

@@ -52,14 +52,12 @@ bgonav::InputError::InputError(std::string file, std::string field, const std::s
 namespace
 {
     template <class Keys>
-    [[noreturn]] void throwUnknownKey(const std::string &file, const std::string &field, const std::string &key,
-                                      const Keys &known)
+    std::string guessFor(const std::string &key, const Keys &known)
     {
-        std::string list, closest;
+        std::string closest;
         std::size_t closestEdits = 3;  // a likely typo is at most two edits away
         for (const auto &k : known)
         {
-            list += (list.empty() ? "" : ", ") + std::string(k);
             const std::size_t edits = editDistance(key, k);
             if (edits < closestEdits)
             {
@@ -67,8 +65,17 @@ namespace
                 closest = k;
             }
         }
-        const std::string guess = closest.empty() ? "" : " (did you mean '" + closest + "'?)";
-        throw bgonav::InputError(file, field, "unknown key" + guess + "; expected one of: " + list);
+        return closest.empty() ? "" : " (did you mean '" + closest + "'?)";
+    }
+
+    template <class Keys>
+    [[noreturn]] void throwUnknownKey(const std::string &file, const std::string &field, const std::string &key,
+                                      const Keys &known)
+    {
+        std::string list;
+        for (const auto &k : known)
+            list += (list.empty() ? "" : ", ") + std::string(k);
+        throw bgonav::InputError(file, field, "unknown key" + guessFor(key, known) + "; expected one of: " + list);
     }
 }  // namespace
 
@@ -88,4 +95,9 @@ void bgonav::requireKnownKey(const std::string &file, const std::string &field, 
         if (key == k)
             return;
     throwUnknownKey(file, field, key, known);
+}
+
+std::string bgonav::didYouMean(const std::string &key, const std::vector<std::string> &known)
+{
+    return guessFor(key, known);
 }

@@ -34,4 +34,7 @@ namespace bgonav
     /** \brief As above, for a set of keys known only at run time (e.g. a module's parameter names). */
     void requireKnownKey(const std::string &file, const std::string &field, const std::string &key,
                          const std::vector<std::string> &known);
+    /** \brief " (did you mean 'K'?)" for the known key K closest to `key` when it is at most two edits away,
+        else "": for messages that list the known keys in their own words. */
+    std::string didYouMean(const std::string &key, const std::vector<std::string> &known);
 }  // namespace bgonav
