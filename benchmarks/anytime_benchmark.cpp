@@ -34,8 +34,8 @@
 //   RRT* and BIT* (which use the whole budget; best known then comes from the references and the one-shot rows);
 //   --held-out: instead, problems the large-map setting was not chosen on (the third AcrosstheCape query of the
 //   largest bucket, two of arena2's and two of AR0011SR's largest bucket); --validation: instead, maps no setting
-//   was chosen on (two queries of the largest bucket of Berlin_0_256, 8room_000, random512-10-0); --bgo-param: a parameter of the first
-//   BGO-RRT-Connect row over the scenario's (repeatable; the row's label says so). --out writes the markdown
+//   was chosen on (two queries of the largest bucket of Berlin_0_256, 8room_000, random512-10-0); --bgo-param: a
+//   parameter of the first BGO-RRT-Connect row over the scenario's (repeatable; the row's label says so). --out writes the markdown
 //   fragment (docs/anytime.md; `bgonav reproduce` includes it).
 #include <algorithm>
 #include <chrono>
@@ -343,8 +343,8 @@ int main(int argc, char **argv)
     {
         if (validation)
         {
-            // Maps no setting of BGO-RRT-Connect was chosen on (explore_detour included): a street map, a map of
-            // rooms and a random one, two queries of each largest bucket (octile optimum as the reference).
+            // Maps no setting of BGO-RRT-Connect was chosen on: a street map, a map of rooms and a random one, two
+            // queries of each largest bucket (octile optimum as the reference; visibility graphs are too slow).
             for (auto &p : anytime::movingAiProblems("Berlin_0_256 (validation)", "street/Berlin_0_256.map",
                                                      "street/Berlin_0_256.map.scen", false, 2, 0, false))
                 problems.push_back(p);
