@@ -67,7 +67,9 @@ namespace bgonav::dwa::test
     };
 
     /** \brief Closed loop: the command is held for dt and integrated with the unicycle model in 10
-        sub-steps. Movers move with their constant velocities. Collision is checked independently. */
+        sub-steps. Movers move with their constant velocities. Collision is checked independently, and so is
+        arrival: `reached` needs the controller's goalReached and the simulated position within goal_tolerance
+        of the last key point the test set. */
     inline SimResult simulate(LocalPlanner &planner, const BoxClearance &world, UavState state, int maxSteps,
                               std::vector<PerceivedObstacle> movers = {})
     {
@@ -82,7 +84,8 @@ namespace bgonav::dwa::test
             const ControlOutput out = planner.step(state, now);
             if (out.goalReached)
             {
-                result.reached = true;
+                const Eigen::Vector2d goal = planner.subGoals().keyPoints().back();
+                result.reached = (state.position() - goal).norm() <= c.goal_tolerance;
                 break;
             }
             const double h = c.dt / 10.0;

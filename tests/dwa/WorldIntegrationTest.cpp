@@ -41,7 +41,9 @@ namespace
         for (int k = 0; k < maxSteps && !f.reached && !f.collided; ++k)
         {
             const ControlOutput out = planner.step(s, {});
-            f.reached = out.goalReached;
+            // Arrival checked here too, not only taken from the controller.
+            f.reached = out.goalReached &&
+                        (s.position() - planner.subGoals().keyPoints().back()).norm() <= c.goal_tolerance;
             for (int i = 0; i < 10; ++i)
             {
                 s.x += out.v * std::cos(s.heading) * c.dt / 10;

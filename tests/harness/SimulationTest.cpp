@@ -264,7 +264,17 @@ TEST(Simulation, EaDwaFliesT6WithoutFlyingFarBeyondItsGlobalPath)
             planned += (r.globalPath[i] - r.globalPath[i - 1]).norm();
         EXPECT_LE(r.pathLength, 1.5 * planned) << "seed " << seed << ": flew " << r.pathLength << " m for a "
                                                 << planned << " m path";
+        // Checked independently of the simulator: the length of the flown samples, every flown step against the
+        // movers' true motion, and the end.
+        ASSERT_GE(r.trajectory.size(), 2u) << "seed " << seed;
+        double flown = 0.0;
+        for (std::size_t i = 1; i < r.trajectory.size(); ++i)
+            flown += std::hypot(r.trajectory[i].x - r.trajectory[i - 1].x, r.trajectory[i].y - r.trajectory[i - 1].y);
+        EXPECT_LE(flown, 1.5 * planned) << "seed " << seed << ": flew " << flown << " m for a " << planned
+                                        << " m path";
         EXPECT_GT(runClearance(t6.runner, t6.sim, r), 1e-4) << "seed " << seed;
+        const auto &last = r.trajectory.back();
+        EXPECT_LE(std::hypot(last.x - 50.0, last.y - 90.0), 1.0 + 1e-9) << "seed " << seed;
     }
 }
 
