@@ -7,6 +7,7 @@ find_dependency(fcl REQUIRED)
 find_dependency(ompl REQUIRED)
 # Static libraries carry their private link dependencies, so a consumer needs these targets too.
 find_dependency(yaml-cpp REQUIRED)
+find_dependency(octomap REQUIRED)
 find_dependency(nlohmann_json REQUIRED)
 find_dependency(CLI11 REQUIRED)
 

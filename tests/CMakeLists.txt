@@ -1,5 +1,5 @@
 # One gtest executable per folder; each folder tests one module (or the tool) through its public API.
-bgonav_add_test_suite(world LIBS bgonav::world)
+bgonav_add_test_suite(world LIBS bgonav::world octomap)
 bgonav_add_test_suite(validity LIBS bgonav::ompl_plugins)
 bgonav_add_test_suite(planners LIBS bgonav::ompl_plugins)
 bgonav_add_test_suite(baselines LIBS bgonav::ompl_plugins)

@@ -223,6 +223,10 @@ namespace bgonav::harness
     {
         SimScenario out;
         out.scenario = loadScenario(file);
+        if (out.scenario.dimension != 2 && out.scenario.voxels)
+            throw InputError(file, "map",
+                             "the simulation flies in the plane, but this scenario's map is 3D ('" +
+                                 out.scenario.mapFile + "'; the global planners take 3D scenarios: bgonav plan)");
         if (out.scenario.dimension != 2)
             throw InputError(file, "bounds",
                              "the simulation flies in the plane, but this scenario is 3D (6 numbers); give "

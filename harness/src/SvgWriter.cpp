@@ -1,6 +1,8 @@
 #include "bgonav/harness/SvgWriter.h"
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -168,9 +170,45 @@ void bgonav::SvgWriter::write(const std::string &file) const
         throw InputError(file, "", "writing the SVG file failed");
 }
 
+namespace
+{
+    /** \brief A 3D world seen from above. Boxes that reach into the altitude band between start and goal (grown
+        by the planning radius), where a level flight meets them, are dark; the others are light, lighter the
+        lower their top, so a canopy above the band does not hide the trunks in it. Outlines would bury
+        thousands of small boxes in ink, so there are none. */
+    void drawTopView(bgonav::SvgWriter &svg, const bgonav::Scenario &scenario)
+    {
+        const double radius = scenario.planningRadius();
+        const double bandLow = std::min(scenario.start.z(), scenario.goal.z()) - radius;
+        const double bandHigh = std::max(scenario.start.z(), scenario.goal.z()) + radius;
+        auto inBand = [&](const bgonav::Box &b) { return b.max.z() > bandLow && b.min.z() < bandHigh; };
+        std::vector<const bgonav::Box *> order;
+        order.reserve(scenario.boxes.size());
+        for (const bgonav::Box &box : scenario.boxes)
+            order.push_back(&box);
+        std::stable_sort(order.begin(), order.end(), [&](const bgonav::Box *a, const bgonav::Box *b) {
+            return std::make_pair(inBand(*a), a->max.z()) < std::make_pair(inBand(*b), b->max.z());
+        });
+        const double low = scenario.bounds.min.z(), span = std::max(1e-9, scenario.bounds.size().z());
+        for (const bgonav::Box *box : order)
+        {
+            const double height = std::clamp((box->max.z() - low) / span, 0.0, 1.0);
+            const int grey = inBand(*box) ? 64 : int(std::lround(235.0 - height * (235.0 - 170.0)));
+            char colour[8];
+            std::snprintf(colour, sizeof colour, "#%02x%02x%02x", grey, grey, grey);
+            svg.addBox(*box, {"none", 0.0, colour});
+        }
+    }
+}  // namespace
+
 void bgonav::drawScenario(SvgWriter &svg, const Scenario &scenario, bool inflated)
 {
     svg.addBox(scenario.bounds, {"#444444", 1.5, "none"});
+    if (scenario.dimension == 3)
+    {
+        drawTopView(svg, scenario);
+        return;
+    }
     const double radius = scenario.planningRadius();
     if (inflated && radius > 0.0)
     {

@@ -224,3 +224,41 @@ TEST(PlanCommand, EveryScenarioOfTheThesisIsSolvedByItsDefaultPlanner)
             expectValidRun(r, scenario);
     }
 }
+
+TEST(PlanCommand, A3DMapScenarioPlansRepeatablyInItsVoxelsAndDrawsATopView)
+{
+    ScratchDir dir;
+    const std::string forest = cli_test::sourceFile("maps/forest0.yaml");
+    const bgonav::Scenario scenario = bgonav::loadScenario(forest);
+    const std::string base = "plan " + quoted(forest) + " -q --runs 2 --seed 5";
+    const auto first = runTool(dir, base + " --json a.json --svg a.svg");
+    ASSERT_EQ(first.exitCode, 0) << first.err;
+    EXPECT_EQ(first.err, "");  // liboctomap's progress line is not passed on
+    ASSERT_EQ(runTool(dir, base + " --json b.json").exitCode, 0);
+    const json a = readJson(dir.file("a.json")), b = readJson(dir.file("b.json"));
+    for (std::size_t i = 0; i < 2; ++i)
+    {
+        ASSERT_TRUE(a["runs"][i]["solved"].get<bool>());
+        const auto path = pathOf(a["runs"][i]);
+        EXPECT_EQ(path, pathOf(b["runs"][i])) << "run " << i;
+        ASSERT_EQ(path.front().size(), 3u);
+        for (int k = 0; k < 3; ++k)
+        {
+            EXPECT_NEAR(path.front()[k], scenario.start[k], 1e-9);
+            EXPECT_NEAR(path.back()[k], scenario.goal[k], 1e-9);
+        }
+    }
+    const std::string svg = cli_test::readText(dir.file("a.svg"));
+    // One rectangle per merged box besides the white background and the bounds' outline; the in-band ones dark.
+    std::size_t rects = 0;
+    for (std::size_t at = svg.find("<rect"); at != std::string::npos; at = svg.find("<rect", at + 1))
+        ++rects;
+    EXPECT_EQ(rects, scenario.boxes.size() + 2);
+    EXPECT_NE(svg.find("#404040"), std::string::npos);
+
+    const auto sim = runTool(dir, "sim " + quoted(forest) + " --global bgo-rrt-connect --local ea-dwa --runs 1");
+    EXPECT_EQ(sim.exitCode, 1);
+    EXPECT_NE(sim.err.find("forest0.yaml: map: the simulation flies in the plane, but this scenario's map is 3D"),
+              std::string::npos)
+        << sim.err;
+}

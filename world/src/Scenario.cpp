@@ -1,6 +1,8 @@
 #include "bgonav/world/Scenario.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <fstream>
 #include <string>
 
@@ -77,23 +79,47 @@ namespace bgonav
         void readMap(const YamlFields &root, Scenario &s)
         {
             const YamlFields map = root.child("map");
-            map.rejectUnknownKeys({"ros", "movingai", "cell_size"});
-            const bool ros = map.has("ros"), movingAi = map.has("movingai");
-            if (ros == movingAi)
-                map.fail("map", "expected exactly one of 'ros: FILE.yaml' or 'movingai: FILE.map'");
-            if (ros)
+            map.rejectUnknownKeys({"ros", "movingai", "warframe", "octomap", "cell_size"});
+            const char *formats[] = {"ros", "movingai", "warframe", "octomap"};
+            const int given = int(std::count_if(std::begin(formats), std::end(formats),
+                                                [&](const char *k) { return map.has(k); }));
+            if (given != 1)
+                map.fail("map", "expected exactly one of 'ros: FILE.yaml', 'movingai: FILE.map' (2D), "
+                                "'warframe: FILE.3dmap' or 'octomap: FILE.bt' (3D)");
+            auto cellSize = [&] { return map.optionalPositive("cell_size", root.optionalPositive("cell_size", 1.0)); };
+            if (map.has("ros"))
             {
                 s.mapFile = requireFile(map, "ros");
                 s.grid = loadRosMap(s.mapFile);
             }
-            else
+            else if (map.has("movingai"))
             {
                 s.mapFile = requireFile(map, "movingai");
-                const double cellSize = map.optionalPositive("cell_size", root.optionalPositive("cell_size", 1.0));
-                s.grid = loadMovingAiMap(s.mapFile, cellSize);
+                s.grid = loadMovingAiMap(s.mapFile, cellSize());
             }
-            s.cellSize = s.grid->resolution;
-            s.boxes = mergeOccupiedCells(*s.grid);
+            else if (map.has("warframe"))
+            {
+                s.mapFile = requireFile(map, "warframe");
+                s.voxels = loadWarframeMap(s.mapFile, cellSize());
+            }
+            else
+            {
+                if (map.has("cell_size"))
+                    map.fail(map.path("cell_size"), "an OctoMap sets its own resolution; remove cell_size");
+                s.mapFile = requireFile(map, "octomap");
+                s.voxels = loadOctoMap(s.mapFile);
+            }
+            if (s.grid)
+            {
+                s.cellSize = s.grid->resolution;
+                s.boxes = mergeOccupiedCells(*s.grid);
+            }
+            else
+            {
+                s.dimension = 3;
+                s.cellSize = s.voxels->resolution;
+                s.boxes = mergeOccupiedVoxels(*s.voxels);
+            }
         }
 
         void readPose(const YamlFields &f, const std::string &key, int dimension, Eigen::Vector3d &position,
@@ -152,13 +178,14 @@ namespace bgonav
 
         if (root.has("bounds"))
         {
-            const std::vector<double> v =
-                hasMap ? root.requiredNumbers("bounds", {4}) : root.requiredNumbers("bounds", {4, 6});
+            const std::vector<double> v = !hasMap          ? root.requiredNumbers("bounds", {4, 6})
+                                          : s.dimension == 3 ? root.requiredNumbers("bounds", {6})
+                                                             : root.requiredNumbers("bounds", {4});
             s.dimension = v.size() == 4 ? 2 : 3;
             s.bounds = boxFromList(root, v, s.dimension, "bounds");
         }
         else if (hasMap)
-            s.bounds = s.grid->bounds();
+            s.bounds = s.grid ? s.grid->bounds() : s.voxels->bounds();
         else
             root.fail("bounds", "missing (a list [xmin, ymin, xmax, ymax] or 6 numbers for 3D is required)");
 

@@ -88,7 +88,9 @@ namespace bgonav
 
     /** \brief Draws a scenario's workspace bounds and obstacles, and, when inflated is true, each obstacle's
         outline grown by the planning radius (the region the centre of the UAV must avoid: a rectangle with
-        rounded corners, which is exactly the box's Minkowski sum with a disc). */
+        rounded corners, which is exactly the box's Minkowski sum with a disc). A 3D scenario is drawn from above,
+        without outlines: dark the boxes that reach into the altitude band between start and goal (grown by the
+        planning radius), light the others (lighter the lower their top). */
     void drawScenario(SvgWriter &svg, const Scenario &scenario, bool inflated = true);
 
     /** \brief Start (green) and goal (red) markers with labels. */

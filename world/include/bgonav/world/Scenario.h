@@ -8,6 +8,7 @@
 
 #include "bgonav/world/Geometry.h"
 #include "bgonav/world/OccupancyGrid.h"
+#include "bgonav/world/VoxelGrid.h"
 #include "bgonav/world/World.h"
 
 namespace bgonav
@@ -20,8 +21,9 @@ namespace bgonav
         int dimension{2};
         Bounds bounds;
         std::vector<Box> boxes;  ///< raw obstacles, not inflated (for a map: its merged occupied cells)
-        std::optional<OccupancyGrid> grid;  ///< the occupancy grid when the obstacles came from `map:`
-        std::string mapFile;                ///< that grid's file, resolved against the scenario's folder
+        std::optional<OccupancyGrid> grid;  ///< the occupancy grid when the obstacles came from a 2D `map:`
+        std::optional<VoxelGrid> voxels;    ///< the voxel grid when they came from a 3D `map:`
+        std::string mapFile;                ///< that map's file, resolved against the scenario's folder
         Eigen::Vector3d start{Eigen::Vector3d::Zero()};
         std::optional<double> startHeading;  ///< radians, from `start: [x, y, heading]` (3D: 4th number)
         Eigen::Vector3d goal{Eigen::Vector3d::Zero()};
@@ -41,10 +43,11 @@ namespace bgonav
         `boxes: [[xmin, ymin, xmax, ymax], ...]` (or 6 numbers each), `start: [x, y]` or `[x, y, heading]`
         (3D: [x, y, z] or [x, y, z, heading]), `goal` (same form), `uav: {radius}` (default 0.5),
         `inflation` (default: one cell), `cell_size` (default 1 m), or instead of / besides boxes
-        `map: {ros: FILE.yaml}` / `map: {movingai: FILE.map, cell_size: m}` with paths relative to the
-        scenario file. With a map, `bounds` defaults to the grid's rectangle, `cell_size` is the map's
-        resolution (for Moving AI: `map.cell_size`, else the top-level `cell_size`, else 1 m) and maps are
-        2D only. The top level may hold besides these only the sections other modules read (`planner`,
+        `map: {ros: FILE.yaml}` / `map: {movingai: FILE.map, cell_size: m}` (2D) or
+        `map: {warframe: FILE.3dmap, cell_size: m}` / `map: {octomap: FILE.bt}` (3D) with paths relative to the
+        scenario file. With a map, `bounds` defaults to the grid's rectangle (box), `cell_size` is the map's
+        resolution (for Moving AI's 2D and 3D maps: `map.cell_size`, else the top-level `cell_size`, else 1 m)
+        and the scenario's dimension is the map's. The top level may hold besides these only the sections other modules read (`planner`,
         `local`, `sensor`, `sim`, `dynamic_obstacles`), and `uav` only the vehicle's radius and limits: any other
         key is an InputError naming it and the closest known key (a typo must not fall back to a default). Throws InputError naming the file and
         field; also when start or goal is out of bounds or inside an obstacle inflated by

@@ -1,0 +1,119 @@
+// OctoMap binary trees (.bt) read with liboctomap, voxelised at the tree's finest resolution.
+
+#include <algorithm>
+#include <array>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <limits>
+#include <string>
+
+#include <octomap/OcTree.h>
+
+#include "TextFile.h"
+#include "bgonav/world/VoxelGrid.h"
+
+namespace bgonav
+{
+    namespace
+    {
+        constexpr std::size_t kMaxVoxels = std::size_t(1) << 30;
+        const char *const kBinaryHeader = "# Octomap OcTree binary file";
+
+        /** \brief Sends std::cerr into `sink` for its lifetime (also when the reader throws). */
+        class CerrCapture
+        {
+        public:
+            explicit CerrCapture(std::ostream &sink) : saved_(std::cerr.rdbuf(sink.rdbuf())) {}
+            ~CerrCapture() { std::cerr.rdbuf(saved_); }
+            CerrCapture(const CerrCapture &) = delete;
+            CerrCapture &operator=(const CerrCapture &) = delete;
+
+        private:
+            std::streambuf *saved_;
+        };
+    }  // namespace
+
+    VoxelGrid loadOctoMap(const std::string &mapFile)
+    {
+        std::ifstream in(mapFile, std::ios::binary);
+        if (!in)
+            throw InputError(mapFile, "", "cannot open file");
+        // liboctomap only logs a wrong header and keeps going; check it first so the error names the file.
+        std::string first;
+        std::getline(in, first);
+        if (!first.empty() && first.back() == '\r')
+            first.pop_back();
+        if (first.rfind(kBinaryHeader, 0) != 0)
+            throw InputError(mapFile, "header",
+                             "not an OctoMap binary tree (.bt): expected the first line '" + std::string(kBinaryHeader) +
+                                 "', found '" + first.substr(0, 60) + "'");
+        in.seekg(0);
+        octomap::OcTree tree(0.1);
+        // liboctomap reports on std::cerr (even "Reading binary octree type OcTree" on success): keep it for
+        // the error message instead of printing it between the tool's own lines.
+        std::ostringstream said;
+        bool read = false;
+        {
+            const CerrCapture capture(said);
+            read = tree.readBinary(in);
+        }
+        if (!read)
+        {
+            // Keep liboctomap's own complaints (its progress lines say nothing about the failure).
+            std::istringstream lines(said.str());
+            std::string line, detail;
+            while (std::getline(lines, line))
+                if (line.rfind("ERROR", 0) == 0 || line.rfind("WARNING", 0) == 0)
+                    detail += (detail.empty() ? ": " : "; ") + line;
+            throw InputError(mapFile, "data",
+                             "the OctoMap binary tree could not be read (truncated or corrupt)" + detail.substr(0, 300));
+        }
+        if (tree.getNumLeafNodes() == 0)
+            throw InputError(mapFile, "data", "the OctoMap tree holds no leaf (no known space)");
+
+        // Every leaf, free or occupied, is known space: the grid spans all of them, in keys of the finest level.
+        const unsigned depth = tree.getTreeDepth();
+        std::array<long, 3> lo{std::numeric_limits<long>::max(), std::numeric_limits<long>::max(),
+                               std::numeric_limits<long>::max()};
+        std::array<long, 3> hi{std::numeric_limits<long>::min(), std::numeric_limits<long>::min(),
+                               std::numeric_limits<long>::min()};
+        for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
+        {
+            const octomap::OcTreeKey corner = it.getIndexKey();
+            const long span = 1L << (depth - it.getDepth());
+            for (int a = 0; a < 3; ++a)
+            {
+                lo[a] = std::min(lo[a], long(corner[a]));
+                hi[a] = std::max(hi[a], long(corner[a]) + span);
+            }
+        }
+        VoxelGrid grid;
+        grid.nx = int(hi[0] - lo[0]);
+        grid.ny = int(hi[1] - lo[1]);
+        grid.nz = int(hi[2] - lo[2]);
+        if (double(grid.nx) * double(grid.ny) * double(grid.nz) > double(kMaxVoxels))
+            throw InputError(mapFile, "data", "the known space spans " + std::to_string(grid.nx) + " x " +
+                                                  std::to_string(grid.ny) + " x " + std::to_string(grid.nz) +
+                                                  " voxels, more than 2^30");
+        grid.resolution = tree.getResolution();
+        grid.origin = Eigen::Vector3d(tree.keyToCoord(octomap::key_type(lo[0])),
+                                      tree.keyToCoord(octomap::key_type(lo[1])),
+                                      tree.keyToCoord(octomap::key_type(lo[2]))) -
+                      Eigen::Vector3d::Constant(0.5 * grid.resolution);
+        grid.occupied.assign(std::size_t(grid.nx) * std::size_t(grid.ny) * std::size_t(grid.nz), 0);
+        for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
+        {
+            if (!tree.isNodeOccupied(*it))
+                continue;
+            const octomap::OcTreeKey corner = it.getIndexKey();
+            const int span = 1 << (depth - it.getDepth());
+            const int x0 = int(corner[0] - lo[0]), y0 = int(corner[1] - lo[1]), z0 = int(corner[2] - lo[2]);
+            for (int z = z0; z < z0 + span; ++z)
+                for (int y = y0; y < y0 + span; ++y)
+                    for (int x = x0; x < x0 + span; ++x)
+                        grid.occupied[grid.index(x, y, z)] = 1;
+        }
+        return grid;
+    }
+}  // namespace bgonav
