@@ -31,6 +31,8 @@ namespace bgonav::reproduce
         return {
             {"public_maps.md", "Public maps (Moving AI): global planners against the optimal lengths",
              "public_maps_benchmark --problems 100 --out " + dir + "/public_maps.md"},
+            {"voxel_maps.md", "Public 3D maps (Moving AI voxels, an OctoMap forest): global planners in 3D",
+             "voxel_maps_benchmark --problems 100 --out " + dir + "/voxel_maps.md"},
             {"scaling.md", "Scaling: time and memory as the map and the number of obstacles grow",
              "scaling_benchmark --out " + dir + "/scaling.md"},
             {"anytime.md", "Anytime: time to a path near the best known length",
