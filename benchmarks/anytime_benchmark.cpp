@@ -58,6 +58,7 @@
 
 #include "AnytimeProblems.h"
 #include "BenchmarkProvenance.h"
+#include "BenchmarkStats.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -67,6 +68,8 @@ namespace og = ompl::geometric;
 
 namespace
 {
+    using bgonav::benchmark::median;
+
     using anytime::Problem;
     using anytime::Reference;
     constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -163,15 +166,6 @@ namespace
                       << (run.trace.empty() ? kInf : run.trace.back().second) << " != returned path length "
                       << run.finalLength << std::endl;
         return run;
-    }
-
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return std::nan("");
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     }
 
     /** Seconds until the run first held a valid path no longer than limit; +inf when it never did. */

@@ -31,6 +31,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "BenchmarkStats.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
 #include "bgonav/world/OccupancyGrid.h"
@@ -42,6 +43,8 @@ namespace og = ompl::geometric;
 
 namespace
 {
+    using bgonav::benchmark::median;
+
     struct Problem
     {
         std::string name;
@@ -105,7 +108,7 @@ namespace
         if (segmentCrossesBox(a, b, box))
             return 0.;
         double d = std::min(pointBoxDistance(a, box), pointBoxDistance(b, box));
-        for (const Eigen::Vector2d c : {Eigen::Vector2d(box.min.x(), box.min.y()), Eigen::Vector2d(box.max.x(), box.min.y()),
+        for (const Eigen::Vector2d &c : {Eigen::Vector2d(box.min.x(), box.min.y()), Eigen::Vector2d(box.max.x(), box.min.y()),
                                         Eigen::Vector2d(box.min.x(), box.max.y()), Eigen::Vector2d(box.max.x(), box.max.y())})
             d = std::min(d, pointSegmentDistance(c, a, b));
         return d;
@@ -126,15 +129,6 @@ namespace
                     return false;
         }
         return true;
-    }
-
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return std::nan("");
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
     }
 
     /** Forwards to the world's exact validator and counts the calls (the cost model of every planner here). */

@@ -42,6 +42,7 @@
 #include <ompl/util/Console.h>
 
 #include "BenchmarkProvenance.h"
+#include "BenchmarkStats.h"
 #include "GridPathAudit.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
@@ -54,6 +55,10 @@ namespace og = ompl::geometric;
 
 namespace
 {
+    using bgonav::benchmark::median;
+    using bgonav::benchmark::fmt;
+    using bgonav::benchmark::splitList;
+
     struct Problem
     {
         int bucket{0};
@@ -190,33 +195,6 @@ namespace
             q.simplifiedValid = pathFree(*world, grid, setup->getSolutionPath(), radius, q.checkersDisagree);
         }
         return q;
-    }
-
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(v.begin(), v.end());
-        return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-    }
-
-    std::string fmt(const char *pattern, double value)
-    {
-        if (!std::isfinite(value))
-            return "-";
-        char buffer[64];
-        std::snprintf(buffer, sizeof buffer, pattern, value);
-        return buffer;
-    }
-
-    std::vector<std::string> splitList(const std::string &text)
-    {
-        std::vector<std::string> items;
-        std::stringstream in(text);
-        for (std::string item; std::getline(in, item, ',');)
-            if (!item.empty())
-                items.push_back(item);
-        return items;
     }
 
     /** What one table row aggregates: one planner (or its simplified paths) on one map. */

@@ -35,6 +35,7 @@
 #include <ompl/util/Console.h>
 
 #include "BenchmarkProvenance.h"
+#include "BenchmarkStats.h"
 #include "HeapCounter.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
@@ -45,6 +46,9 @@ namespace ob = ompl::base;
 
 namespace
 {
+    using bgonav::benchmark::median;
+    using bgonav::benchmark::fmt;
+
     struct Measurement
     {
         int solved{0};
@@ -183,23 +187,6 @@ namespace
         p.radius = 0.5;
         p.astarResolution = "5";
         return p;
-    }
-
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(v.begin(), v.end());
-        return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-    }
-
-    std::string fmt(const char *pattern, double value)
-    {
-        if (!std::isfinite(value))
-            return "-";
-        char buffer[64];
-        std::snprintf(buffer, sizeof buffer, pattern, value);
-        return buffer;
     }
 
     /** Least-squares slope of log(y) on log(x) (NaN with fewer than two points). */

@@ -35,6 +35,7 @@
 #include <ompl/util/Console.h>
 
 #include "BenchmarkProvenance.h"
+#include "BenchmarkStats.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -45,6 +46,10 @@ namespace og = ompl::geometric;
 
 namespace
 {
+    using bgonav::benchmark::median;
+    using bgonav::benchmark::fmt;
+    using bgonav::benchmark::splitList;
+
     struct Problem
     {
         Eigen::Vector3d start, goal;
@@ -147,23 +152,6 @@ namespace
         return q;
     }
 
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(v.begin(), v.end());
-        return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-    }
-
-    std::string fmt(const char *pattern, double value)
-    {
-        if (!std::isfinite(value))
-            return "-";
-        char buffer[64];
-        std::snprintf(buffer, sizeof buffer, pattern, value);
-        return buffer;
-    }
-
     struct Tally
     {
         std::size_t problems{0}, success{0}, timeouts{0}, invalid{0}, other{0}, below{0};
@@ -250,16 +238,6 @@ namespace
                 out.push_back(p);
         }
         return out;
-    }
-
-    std::vector<std::string> splitList(const std::string &text)
-    {
-        std::vector<std::string> items;
-        std::stringstream in(text);
-        for (std::string item; std::getline(in, item, ',');)
-            if (!item.empty())
-                items.push_back(item);
-        return items;
     }
 
     int usage(const char *error)

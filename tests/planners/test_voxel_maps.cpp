@@ -1,6 +1,6 @@
 // BGO-RRT and BGO-RRT-Connect in 3D on the public voxel maps (Moving AI's Warframe "Complex", ETH's OctoMap
 // forest), through the scenario files in maps/ and the project's FCL validity. Every returned path is audited
-// here without the World: exactly (Liang-Barsky) against the merged boxes themselves, and for the clearance
+// here without the World: exactly (BoxWorldFixture's Liang-Barsky test) against the merged boxes themselves, and for the clearance
 // the UAV needs, by the distance of points every 2 cm along it to every box.
 
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/Console.h>
 
+#include "BoxWorldFixture.h"
 #include "bgonav/ompl_plugins/BGORRT.h"
 #include "bgonav/ompl_plugins/BGORRTConnect.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -29,27 +30,11 @@ namespace
         return {v[0], v[1], v[2]};
     }
 
+    /** \brief The exact segment-box test of BoxWorldFixture.h (Liang-Barsky, touching counts). */
     bool segmentEntersBox(const Eigen::Vector3d &a, const Eigen::Vector3d &b, const bgonav::Box &box)
     {
-        double t0 = 0.0, t1 = 1.0;
-        for (int i = 0; i < 3; ++i)
-        {
-            const double d = b[i] - a[i];
-            if (std::abs(d) < 1e-15)
-            {
-                if (a[i] < box.min[i] || a[i] > box.max[i])
-                    return false;
-                continue;
-            }
-            double ta = (box.min[i] - a[i]) / d, tb = (box.max[i] - a[i]) / d;
-            if (ta > tb)
-                std::swap(ta, tb);
-            t0 = std::max(t0, ta);
-            t1 = std::min(t1, tb);
-            if (t0 > t1)
-                return false;
-        }
-        return true;
+        const bgotest::AABB aabb{{box.min.x(), box.min.y(), box.min.z()}, {box.max.x(), box.max.y(), box.max.z()}};
+        return bgotest::segmentHitsBox({a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}, aabb, true);
     }
 
     double pointBoxDistance(const Eigen::Vector3d &p, const bgonav::Box &b)
