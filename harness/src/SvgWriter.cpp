@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <vector>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "bgonav/world/Errors.h"
 #include "bgonav/world/Scenario.h"

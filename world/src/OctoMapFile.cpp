@@ -4,8 +4,8 @@
 #include <array>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <limits>
+#include <sstream>
 #include <string>
 
 #include <octomap/OcTree.h>
