@@ -1,8 +1,10 @@
 // The problems of anytime_benchmark and their reference lengths: thesis maps T1-T3 and Moving AI problems of the
-// largest bucket. Best-known lengths are built from these references and from the paths found (anytime_benchmark.cpp).
+// largest bucket, and the public 3D maps. Best-known lengths are built from these references and from the paths found (anytime_benchmark.cpp).
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <cstdio>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -18,6 +20,7 @@
 #include "bgonav/world/OccupancyGrid.h"
 #include "bgonav/world/Scenario.h"
 #include "bgonav/world/VisibilityGraph.h"
+#include "bgonav/world/VoxelGrid.h"
 
 namespace anytime
 {
@@ -186,6 +189,85 @@ namespace anytime
             p.references.push_back({lengthText("octile optimum (8-connected cell centres; upper bound):", s.optimum),
                                     s.optimum, true, false});
             problems.push_back(p);
+        }
+        return problems;
+    }
+    /** The `count` longest problems of Moving AI's Complex voxel map (.3dscen) and of ETH's forest0 (the longest
+        straight distances among start_and_end.csv's map-0 trials), from the scenario files in maps/ (so with their
+        radii). Complex's reference is the 26-connected optimum without corner cutting: a feasible length (astar
+        reproduces it, WorldWarframeTest) but only an upper bound of the any-angle optimum. forest0 has none. */
+    inline std::vector<Problem> voxelProblems(std::size_t count)
+    {
+        const std::string data = std::string(BGONAV_SHARED_DATA_DIR) + "/3d/";
+        std::vector<Problem> problems;
+        auto base = [&](const std::string &mapsFile) {
+            Problem p;
+            p.scenario = bgonav::loadScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/" + mapsFile);
+            p.world = worldOf(p.scenario);
+            p.radius = p.scenario.planningRadius();
+            return p;
+        };
+        {
+            const Problem complex = base("warframe_complex.yaml");
+            std::ifstream in(data + "movingai_warframe/Complex.3dmap.3dscen");
+            std::string line;
+            std::getline(in, line);
+            std::getline(in, line);
+            std::vector<std::pair<double, std::array<int, 6>>> all;
+            while (std::getline(in, line))
+            {
+                std::istringstream ls(line);
+                std::array<int, 6> v{};
+                double optimum = 0., ratio = 0.;
+                if (ls >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5] >> optimum >> ratio)
+                    all.push_back({optimum, v});
+            }
+            std::stable_sort(all.begin(), all.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
+            for (std::size_t i = 0; i < std::min(count, all.size()); ++i)
+            {
+                Problem p = complex;
+                const auto &v = all[i].second;
+                p.start = p.scenario.voxels->voxelCenter(v[0], v[1], v[2]);
+                p.goal = p.scenario.voxels->voxelCenter(v[3], v[4], v[5]);
+                std::ostringstream name;
+                name << "Complex 3D voxels (" << v[0] << "," << v[1] << "," << v[2] << ")->(" << v[3] << "," << v[4]
+                     << "," << v[5] << "), " << p.scenario.boxes.size() << " boxes";
+                p.label = name.str();
+                p.references.push_back({lengthText("26-connected optimum without corner cutting (.3dscen; a path, "
+                                                   "an upper bound of the any-angle optimum):",
+                                                   all[i].first),
+                                        all[i].first, true, false});
+                problems.push_back(p);
+            }
+        }
+        {
+            const Problem forest = base("forest0.yaml");
+            std::ifstream in(data + "forest_gen/start_and_end.csv");
+            std::string line;
+            std::getline(in, line);
+            std::vector<std::pair<double, std::pair<Eigen::Vector3d, Eigen::Vector3d>>> all;
+            while (std::getline(in, line))
+            {
+                std::replace(line.begin(), line.end(), ',', ' ');
+                std::istringstream ls(line);
+                int trial = 0, map = -1;
+                Eigen::Vector3d a, b;
+                if (ls >> trial >> map >> a.x() >> a.y() >> a.z() >> b.x() >> b.y() >> b.z() && map == 0)
+                    all.push_back({(b - a).norm(), {a, b}});
+            }
+            std::stable_sort(all.begin(), all.end(), [](const auto &x, const auto &y) { return x.first > y.first; });
+            for (std::size_t i = 0; i < std::min(count, all.size()); ++i)
+            {
+                Problem p = forest;
+                p.start = all[i].second.first;
+                p.goal = all[i].second.second;
+                char name[200];
+                std::snprintf(name, sizeof name, "forest0 3D OctoMap (%.2f,%.2f,%.2f)->(%.2f,%.2f,%.2f), %zu boxes",
+                              p.start.x(), p.start.y(), p.start.z(), p.goal.x(), p.goal.y(), p.goal.z(),
+                              p.scenario.boxes.size());
+                p.label = name;
+                problems.push_back(p);
+            }
         }
         return problems;
     }

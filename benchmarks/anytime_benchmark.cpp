@@ -28,13 +28,14 @@
 // use the whole budget); the one-shot planners get the budget as their time limit.
 //
 // usage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--problem TEXT] [--one-shot-only]
-//                          [--held-out | --validation] [--bgo-param KEY=VALUE]... [--out FILE.md]
+//                          [--held-out | --validation | --3d] [--bgo-param KEY=VALUE]... [--out FILE.md]
 //   defaults: 50 runs, budget 5 s, seed 1, two problems per Moving AI map. --quick: at most 5 runs and 1 s, one
 //   problem per Moving AI map. --problem: only problems whose label contains TEXT; --one-shot-only: leave out
 //   RRT* and BIT* (which use the whole budget; best known then comes from the references and the one-shot rows);
 //   --held-out: instead, problems the large-map setting was not chosen on (the third AcrosstheCape query of the
 //   largest bucket, two of arena2's and two of AR0011SR's largest bucket); --validation: instead, maps no setting
-//   was chosen on (two queries of the largest bucket of Berlin_0_256, 8room_000, random512-10-0); --bgo-param: a
+//   was chosen on (two queries of the largest bucket of Berlin_0_256, 8room_000, random512-10-0); --3d: instead,
+//   the public 3D maps (the two longest problems of Moving AI's Complex voxel map and of ETH's forest0); --bgo-param: a
 //   parameter of the first BGO-RRT-Connect row over the scenario's (repeatable; the row's label says so). --out writes the markdown
 //   fragment (docs/anytime.md; `bgonav reproduce` includes it).
 #include <algorithm>
@@ -265,7 +266,7 @@ namespace
     {
         std::cerr << "anytime_benchmark: " << error
                   << "\nusage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--problem TEXT] "
-                     "[--one-shot-only] [--held-out | --validation] [--bgo-param KEY=VALUE]... [--out FILE.md]\n";
+                     "[--one-shot-only] [--held-out | --validation | --3d] [--bgo-param KEY=VALUE]... [--out FILE.md]\n";
         return 2;
     }
 } // namespace
@@ -277,7 +278,7 @@ int main(int argc, char **argv)
     std::uint32_t seed = 1;
     bool quick = false;
     std::string outFile, problemFilter;
-    bool oneShotOnly = false, heldOut = false, validation = false;
+    bool oneShotOnly = false, heldOut = false, validation = false, voxels = false;
     std::vector<std::string> bgoAssignments;
     for (int i = 1; i < argc; ++i)
     {
@@ -301,6 +302,8 @@ int main(int argc, char **argv)
             heldOut = true;
         else if (arg == "--validation")
             validation = true;
+        else if (arg == "--3d")
+            voxels = true;
         else if (arg == "--bgo-param" && hasValue)
             bgoAssignments.emplace_back(argv[++i]);
         else
@@ -308,8 +311,8 @@ int main(int argc, char **argv)
     }
     if (runs < 1)
         return usage("--runs must be at least 1");
-    if (heldOut && validation)
-        return usage("--held-out and --validation are two different problem sets; give one");
+    if (int(heldOut) + int(validation) + int(voxels) > 1)
+        return usage("--held-out, --validation and --3d are different problem sets; give one");
     if (!(budget > 0.))
         return usage("--budget must be positive");
     if (seed < 1)
@@ -335,7 +338,12 @@ int main(int argc, char **argv)
     std::vector<Problem> problems;
     try
     {
-        if (validation)
+        if (voxels)
+        {
+            for (auto &p : anytime::voxelProblems(2))
+                problems.push_back(p);
+        }
+        else if (validation)
         {
             // Maps no setting of BGO-RRT-Connect was chosen on: a street map, a map of rooms and a random one, two
             // queries of each largest bucket (octile optimum as the reference; visibility graphs are too slow).
@@ -441,8 +449,16 @@ int main(int argc, char **argv)
                 anytime::lengthText(("shortest path found in this run, by " + bestFoundBy + ":").c_str(), bestFound),
             best = bestFound;
 
-        md << "\n### " << problem.label << "\n\nStart (" << problem.start.x() << ", " << problem.start.y()
-           << "), goal (" << problem.goal.x() << ", " << problem.goal.y() << "), planning radius " << problem.radius
+        const bool threeD = problem.scenario.dimension == 3;
+        auto point = [&](const Eigen::Vector3d &p) {
+            std::ostringstream text;
+            text << "(" << p.x() << ", " << p.y();
+            if (threeD)
+                text << ", " << p.z();
+            return text.str() + ")";
+        };
+        md << "\n### " << problem.label << "\n\nStart " << point(problem.start) << ", goal " << point(problem.goal)
+           << ", planning radius " << problem.radius
            << " m. BGO-RRT-Connect parameters from the scenario:";
         for (const auto &[key, value] : problem.bgoDefaults)
             md << " " << key << " " << value;
