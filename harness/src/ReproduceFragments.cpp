@@ -41,6 +41,8 @@ namespace bgonav::reproduce
              "anytime_benchmark --held-out --runs 20 --out " + dir + "/anytime_heldout.md"},
             {"anytime_validation.md", "Anytime on validation maps: maps no setting was chosen on",
              "anytime_benchmark --validation --runs 20 --out " + dir + "/anytime_validation.md"},
+            {"anytime_3d.md", "Anytime on the public 3D maps",
+             "anytime_benchmark --3d --runs 20 --out " + dir + "/anytime_3d.md"},
         };
     }
 
