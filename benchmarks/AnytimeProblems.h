@@ -271,4 +271,67 @@ namespace anytime
         }
         return problems;
     }
+
+    /** The problem sets of anytime_benchmark: the main one (thesis maps T1-T3, den312d, AcrosstheCape), held-out
+        problems, validation maps and the public 3D maps. */
+    enum class ProblemSet
+    {
+        Main,
+        HeldOut,
+        Validation,
+        Voxels
+    };
+
+    inline std::vector<Problem> problemSet(ProblemSet set, bool quick)
+    {
+        std::vector<Problem> problems;
+        if (set == ProblemSet::Voxels)
+        {
+            for (auto &p : voxelProblems(2))
+                problems.push_back(p);
+        }
+        else if (set == ProblemSet::Validation)
+        {
+            // Maps no setting of BGO-RRT-Connect was chosen on: a street map, a map of rooms and a random one, two
+            // queries of each largest bucket (octile optimum as the reference; visibility graphs are too slow).
+            for (auto &p : movingAiProblems("Berlin_0_256 (validation)", "street/Berlin_0_256.map",
+                                                     "street/Berlin_0_256.map.scen", false, 2, 0, false))
+                problems.push_back(p);
+            for (auto &p : movingAiProblems("8room_000 (validation)", "room/8room_000.map",
+                                                     "room/8room_000.map.scen", false, 2, 0, false))
+                problems.push_back(p);
+            for (auto &p : movingAiProblems("random512-10-0 (validation)", "random/random512-10-0.map",
+                                                     "random/random512-10-0.map.scen", false, 2, 0, false))
+                problems.push_back(p);
+        }
+        else if (set == ProblemSet::HeldOut)
+        {
+            // Problems the large-map setting was not chosen on: the third (last) AcrosstheCape query of the largest
+            // bucket and two other large maps (octile optimum as the reference there, an upper bound; their
+            // visibility graphs are too slow to build).
+            for (auto &p : movingAiProblems("AcrosstheCape any-angle (held out)", "sc1/AcrosstheCape.map",
+                                                     "anyangle/AcrosstheCape.map.scen", true, 1, 2))
+                problems.push_back(p);
+            for (auto &p : movingAiProblems("arena2 (held out)", "dao/arena2.map", "dao/arena2.map.scen",
+                                                     false, 2, 0, false))
+                problems.push_back(p);
+            for (auto &p : movingAiProblems("AR0011SR (held out)", "bg512/AR0011SR.map",
+                                                     "bg512/AR0011SR.map.scen", false, 2, 0, false))
+                problems.push_back(p);
+        }
+        else
+        {
+            problems.push_back(thesisProblem("t1_narrow_corridor.yaml", "T1"));
+            problems.push_back(thesisProblem("t2_complex_obstacles.yaml", "T2"));
+            problems.push_back(thesisProblem("t3_bidirectional.yaml", "T3"));
+            const std::size_t perMap = quick ? 1 : 2;
+            for (auto &p :
+                 movingAiProblems("den312d", "dao/den312d.map", "dao/den312d.map.scen", false, perMap))
+                problems.push_back(p);
+            for (auto &p : movingAiProblems("AcrosstheCape any-angle", "sc1/AcrosstheCape.map",
+                                                     "anyangle/AcrosstheCape.map.scen", true, perMap))
+                problems.push_back(p);
+        }
+        return problems;
+    }
 } // namespace anytime

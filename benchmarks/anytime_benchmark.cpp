@@ -338,53 +338,11 @@ int main(int argc, char **argv)
     std::vector<Problem> problems;
     try
     {
-        if (voxels)
-        {
-            for (auto &p : anytime::voxelProblems(2))
-                problems.push_back(p);
-        }
-        else if (validation)
-        {
-            // Maps no setting of BGO-RRT-Connect was chosen on: a street map, a map of rooms and a random one, two
-            // queries of each largest bucket (octile optimum as the reference; visibility graphs are too slow).
-            for (auto &p : anytime::movingAiProblems("Berlin_0_256 (validation)", "street/Berlin_0_256.map",
-                                                     "street/Berlin_0_256.map.scen", false, 2, 0, false))
-                problems.push_back(p);
-            for (auto &p : anytime::movingAiProblems("8room_000 (validation)", "room/8room_000.map",
-                                                     "room/8room_000.map.scen", false, 2, 0, false))
-                problems.push_back(p);
-            for (auto &p : anytime::movingAiProblems("random512-10-0 (validation)", "random/random512-10-0.map",
-                                                     "random/random512-10-0.map.scen", false, 2, 0, false))
-                problems.push_back(p);
-        }
-        else if (heldOut)
-        {
-            // Problems the large-map setting was not chosen on: the third (last) AcrosstheCape query of the largest
-            // bucket and two other large maps (octile optimum as the reference there, an upper bound; their
-            // visibility graphs are too slow to build).
-            for (auto &p : anytime::movingAiProblems("AcrosstheCape any-angle (held out)", "sc1/AcrosstheCape.map",
-                                                     "anyangle/AcrosstheCape.map.scen", true, 1, 2))
-                problems.push_back(p);
-            for (auto &p : anytime::movingAiProblems("arena2 (held out)", "dao/arena2.map", "dao/arena2.map.scen",
-                                                     false, 2, 0, false))
-                problems.push_back(p);
-            for (auto &p : anytime::movingAiProblems("AR0011SR (held out)", "bg512/AR0011SR.map",
-                                                     "bg512/AR0011SR.map.scen", false, 2, 0, false))
-                problems.push_back(p);
-        }
-        else
-        {
-            problems.push_back(anytime::thesisProblem("t1_narrow_corridor.yaml", "T1"));
-            problems.push_back(anytime::thesisProblem("t2_complex_obstacles.yaml", "T2"));
-            problems.push_back(anytime::thesisProblem("t3_bidirectional.yaml", "T3"));
-            const std::size_t perMap = quick ? 1 : 2;
-            for (auto &p :
-                 anytime::movingAiProblems("den312d", "dao/den312d.map", "dao/den312d.map.scen", false, perMap))
-                problems.push_back(p);
-            for (auto &p : anytime::movingAiProblems("AcrosstheCape any-angle", "sc1/AcrosstheCape.map",
-                                                     "anyangle/AcrosstheCape.map.scen", true, perMap))
-                problems.push_back(p);
-        }
+        const anytime::ProblemSet set = voxels       ? anytime::ProblemSet::Voxels
+                                        : validation ? anytime::ProblemSet::Validation
+                                        : heldOut    ? anytime::ProblemSet::HeldOut
+                                                     : anytime::ProblemSet::Main;
+        problems = anytime::problemSet(set, quick);
     }
     catch (const std::exception &e)
     {
