@@ -3,7 +3,6 @@
 #pragma once
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <chrono>
 #include <fstream>
@@ -16,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "VoxelProblems.h"
 #include "bgonav/harness/PlanRunner.h"
 #include "bgonav/world/OccupancyGrid.h"
 #include "bgonav/world/Scenario.h"
@@ -209,58 +209,40 @@ namespace anytime
         };
         {
             const Problem complex = base("warframe_complex.yaml");
-            std::ifstream in(data + "movingai_warframe/Complex.3dmap.3dscen");
-            std::string line;
-            std::getline(in, line);
-            std::getline(in, line);
-            std::vector<std::pair<double, std::array<int, 6>>> all;
-            while (std::getline(in, line))
-            {
-                std::istringstream ls(line);
-                std::array<int, 6> v{};
-                double optimum = 0., ratio = 0.;
-                if (ls >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5] >> optimum >> ratio)
-                    all.push_back({optimum, v});
-            }
-            std::stable_sort(all.begin(), all.end(), [](const auto &a, const auto &b) { return a.first > b.first; });
+            const bgonav::VoxelGrid &grid = *complex.scenario.voxels;
+            std::vector<bgonav::benchmark::VoxelQuery> all = bgonav::benchmark::readWarframeScenarios(
+                data + "movingai_warframe/Complex.3dmap.3dscen", grid);
+            std::stable_sort(all.begin(), all.end(), [](const auto &a, const auto &b) { return a.reference > b.reference; });
             for (std::size_t i = 0; i < std::min(count, all.size()); ++i)
             {
                 Problem p = complex;
-                const auto &v = all[i].second;
-                p.start = p.scenario.voxels->voxelCenter(v[0], v[1], v[2]);
-                p.goal = p.scenario.voxels->voxelCenter(v[3], v[4], v[5]);
+                p.start = all[i].start;
+                p.goal = all[i].goal;
+                const Eigen::Vector3i s = bgonav::benchmark::voxelOf(grid, p.start);
+                const Eigen::Vector3i g = bgonav::benchmark::voxelOf(grid, p.goal);
                 std::ostringstream name;
-                name << "Complex 3D voxels (" << v[0] << "," << v[1] << "," << v[2] << ")->(" << v[3] << "," << v[4]
-                     << "," << v[5] << "), " << p.scenario.boxes.size() << " boxes";
+                name << "Complex 3D voxels (" << s.x() << "," << s.y() << "," << s.z() << ")->(" << g.x() << ","
+                     << g.y() << "," << g.z() << "), " << p.scenario.boxes.size() << " boxes";
                 p.label = name.str();
                 p.references.push_back({lengthText("26-connected optimum without corner cutting (.3dscen; a path, "
                                                    "an upper bound of the any-angle optimum):",
-                                                   all[i].first),
-                                        all[i].first, true, false});
+                                                   all[i].reference),
+                                        all[i].reference, true, false});
                 problems.push_back(p);
             }
         }
         {
             const Problem forest = base("forest0.yaml");
-            std::ifstream in(data + "forest_gen/start_and_end.csv");
-            std::string line;
-            std::getline(in, line);
-            std::vector<std::pair<double, std::pair<Eigen::Vector3d, Eigen::Vector3d>>> all;
-            while (std::getline(in, line))
-            {
-                std::replace(line.begin(), line.end(), ',', ' ');
-                std::istringstream ls(line);
-                int trial = 0, map = -1;
-                Eigen::Vector3d a, b;
-                if (ls >> trial >> map >> a.x() >> a.y() >> a.z() >> b.x() >> b.y() >> b.z() && map == 0)
-                    all.push_back({(b - a).norm(), {a, b}});
-            }
-            std::stable_sort(all.begin(), all.end(), [](const auto &x, const auto &y) { return x.first > y.first; });
+            std::vector<bgonav::benchmark::VoxelQuery> all =
+                bgonav::benchmark::readForestTrials(data + "forest_gen/start_and_end.csv", 0);
+            std::stable_sort(all.begin(), all.end(), [](const auto &x, const auto &y) {
+                return (x.goal - x.start).norm() > (y.goal - y.start).norm();
+            });
             for (std::size_t i = 0; i < std::min(count, all.size()); ++i)
             {
                 Problem p = forest;
-                p.start = all[i].second.first;
-                p.goal = all[i].second.second;
+                p.start = all[i].start;
+                p.goal = all[i].goal;
                 char name[200];
                 std::snprintf(name, sizeof name, "forest0 3D OctoMap (%.2f,%.2f,%.2f)->(%.2f,%.2f,%.2f), %zu boxes",
                               p.start.x(), p.start.y(), p.start.z(), p.goal.x(), p.goal.y(), p.goal.z(),

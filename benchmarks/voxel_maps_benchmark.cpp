@@ -1,5 +1,6 @@
 // Global planners on the public 3D maps (/work/shared/data/3d, see its README): success within a time limit,
-// median solve time, and median path length relative to a reference, beside each other in one run.
+// median solve time, and median path length relative to a reference, beside each other in one run. The maps and
+// radii are those of maps/warframe_complex.yaml and maps/forest0.yaml; the problems come from the data folder.
 //
 // Complex (Moving AI voxel benchmark, 246 x 154 x 205 voxels of 1 m): N problems of Complex.3dmap.3dscen spread
 // evenly over the problems sorted by optimal length, shortest and longest included. The reference is the file's
@@ -36,6 +37,7 @@
 
 #include "BenchmarkProvenance.h"
 #include "BenchmarkStats.h"
+#include "VoxelProblems.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -50,11 +52,8 @@ namespace
     using bgonav::benchmark::fmt;
     using bgonav::benchmark::splitList;
 
-    struct Problem
-    {
-        Eigen::Vector3d start, goal;
-        double reference{0.0};  ///< 0 = none (forest: filled in by astar)
-    };
+    /** The published optimum is the reference; forest0 has none, and astar's length in the run becomes it. */
+    using Problem = bgonav::benchmark::VoxelQuery;
 
     struct Query
     {
@@ -200,46 +199,6 @@ namespace
         return picked;
     }
 
-    std::vector<Problem> complexProblems(const std::string &file, const bgonav::VoxelGrid &grid)
-    {
-        std::ifstream in(file);
-        std::string line;
-        std::getline(in, line);
-        std::getline(in, line);
-        std::vector<Problem> out;
-        while (std::getline(in, line))
-        {
-            std::istringstream ls(line);
-            int v[6];
-            double optimum = 0.0, ratio = 0.0;
-            if (!(ls >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5] >> optimum >> ratio))
-                continue;
-            out.push_back({grid.voxelCenter(v[0], v[1], v[2]), grid.voxelCenter(v[3], v[4], v[5]),
-                           optimum * grid.resolution});
-        }
-        return out;
-    }
-
-    std::vector<Problem> forestProblems(const std::string &file)
-    {
-        std::ifstream in(file);
-        std::string line;
-        std::getline(in, line);  // #trial,map_id,start_x,...
-        std::vector<Problem> out;
-        while (std::getline(in, line))
-        {
-            std::replace(line.begin(), line.end(), ',', ' ');
-            std::istringstream ls(line);
-            int trial = 0, map = 0;
-            Problem p;
-            if (ls >> trial >> map >> p.start.x() >> p.start.y() >> p.start.z() >> p.goal.x() >> p.goal.y() >>
-                    p.goal.z() &&
-                map == 0)
-                out.push_back(p);
-        }
-        return out;
-    }
-
     int usage(const char *error)
     {
         std::cerr << "voxel_maps_benchmark: " << error
@@ -282,26 +241,9 @@ int main(int argc, char **argv)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     const std::string data = std::string(BGONAV_SHARED_DATA_DIR) + "/3d/";
 
-    // The scenarios as in maps/, but built from the configured data folder.
-    bgonav::Scenario complex;
-    complex.file = "Complex.3dmap";
-    complex.voxels = bgonav::loadWarframeMap(data + "movingai_warframe/Complex.3dmap", 1.0);
-    complex.dimension = 3;
-    complex.bounds = complex.voxels->bounds();
-    complex.boxes = bgonav::mergeOccupiedVoxels(*complex.voxels);
-    complex.cellSize = 1.0;
-    complex.uavRadius = 1e-3;
-    complex.inflation = 0.0;
-    bgonav::Scenario forest;
-    forest.file = "forest0.bt";
-    forest.voxels = bgonav::loadOctoMap(data + "forest_gen/forest0.bt");
-    forest.dimension = 3;
-    forest.bounds = forest.voxels->bounds();
-    forest.boxes = bgonav::mergeOccupiedVoxels(*forest.voxels);
-    forest.cellSize = forest.voxels->resolution;
-    forest.uavRadius = 0.4;
-    forest.inflation = forest.cellSize;
-
+    // The scenario files of maps/ (their radii and inflation), the problem files from the data folder.
+    const bgonav::Scenario complex = bgonav::loadScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/warframe_complex.yaml");
+    const bgonav::Scenario forest = bgonav::loadScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/forest0.yaml");
     struct Set
     {
         std::string label;
@@ -311,11 +253,12 @@ int main(int argc, char **argv)
     };
     std::vector<Set> sets{
         {"Complex (246x154x205 voxels, " + std::to_string(complex.boxes.size()) + " boxes)", &complex,
-         spreadByReference(complexProblems(data + "movingai_warframe/Complex.3dmap.3dscen", *complex.voxels),
+         spreadByReference(bgonav::benchmark::readWarframeScenarios(data + "movingai_warframe/Complex.3dmap.3dscen",
+                                                                   *complex.voxels),
                            problemCount),
          "the .3dscen 26-connected optimum"},
         {"forest0 (100x100x50 voxels of 0.1 m, " + std::to_string(forest.boxes.size()) + " boxes)", &forest,
-         forestProblems(data + "forest_gen/start_and_end.csv"), "astar's 0.1 m lattice length in this run"}};
+         bgonav::benchmark::readForestTrials(data + "forest_gen/start_and_end.csv", 0), "astar's 0.1 m lattice length in this run"}};
     if (sets[1].problems.size() > problemCount)
         sets[1].problems.resize(problemCount);
 
