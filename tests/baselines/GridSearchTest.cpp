@@ -40,30 +40,12 @@ namespace
             ASSERT_TRUE(si->checkMotion(path.getState(i - 1), path.getState(i))) << "segment " << i;
     }
 
-    struct Result
-    {
-        ob::PlannerStatus status;
-        double length{std::numeric_limits<double>::quiet_NaN()};
-        std::uint64_t expanded{0};
-        std::shared_ptr<ompl::geometric::PathGeometric> path;
-    };
+    using Result = LatticeResult;
 
     template <typename PlannerT>
     Result runGrid(const CharGrid &grid, int sx, int sy, int gx, int gy, double resolution = 1.0)
     {
-        auto si = gridSpace(grid);
-        auto pdef = problem(si, {sx + 0.5, sy + 0.5, 0}, {gx + 0.5, gy + 0.5, 0});
-        PlannerT planner(si);
-        planner.setResolution(resolution);
-        planner.setProblemDefinition(pdef);
-        planner.setup();
-        Result r;
-        r.status = planner.solve(ob::timedPlannerTerminationCondition(30.0));
-        r.expanded = planner.getExpandedNodes();
-        r.path = solutionPath(pdef);
-        if (r.path)
-            r.length = r.path->length();
-        return r;
+        return runLattice<PlannerT>(gridSpace(grid), {sx + 0.5, sy + 0.5, 0}, {gx + 0.5, gy + 0.5, 0}, resolution);
     }
 
     void expectOptimal(const CharGrid &grid, const Scenario &s, std::uint64_t *astarExpanded = nullptr)

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
@@ -331,6 +333,34 @@ namespace testworlds
     {
         auto p = pdef->getSolutionPath();
         return p ? std::dynamic_pointer_cast<ompl::geometric::PathGeometric>(p) : nullptr;
+    }
+
+    /** What one lattice search (GridAStar, GridDijkstra) returned. */
+    struct LatticeResult
+    {
+        ompl::base::PlannerStatus status;
+        double length{std::numeric_limits<double>::quiet_NaN()};
+        std::uint64_t expanded{0};
+        std::shared_ptr<ompl::geometric::PathGeometric> path;
+    };
+
+    /** Runs a lattice planner of type PlannerT (GridAStar or GridDijkstra) at `resolution` from start to goal. */
+    template <typename PlannerT>
+    LatticeResult runLattice(const ompl::base::SpaceInformationPtr &si, const Vec &start, const Vec &goal,
+                             double resolution = 1.0, double seconds = 30.0)
+    {
+        auto pdef = problem(si, start, goal);
+        PlannerT planner(si);
+        planner.setResolution(resolution);
+        planner.setProblemDefinition(pdef);
+        planner.setup();
+        LatticeResult r;
+        r.status = planner.solve(ompl::base::timedPlannerTerminationCondition(seconds));
+        r.expanded = planner.getExpandedNodes();
+        r.path = solutionPath(pdef);
+        if (r.path)
+            r.length = r.path->length();
+        return r;
     }
 
     /** One Moving AI scenario line. */

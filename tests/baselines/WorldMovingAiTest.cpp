@@ -87,18 +87,12 @@ namespace
             std::uint64_t expanded[2] = {0, 0};
             for (int k = 0; k < 2; ++k)
             {
-                auto pdef = testworlds::problem(si, {a.x(), a.y(), 0}, {b.x(), b.y(), 0});
-                std::unique_ptr<bgonav::GridSearch> planner;
-                if (k == 0)
-                    planner = std::make_unique<bgonav::GridAStar>(si);
-                else
-                    planner = std::make_unique<bgonav::GridDijkstra>(si);
-                planner->setResolution(1.0);
-                planner->setProblemDefinition(pdef);
-                ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(30.0)),
-                          ob::PlannerStatus::EXACT_SOLUTION);
-                EXPECT_NEAR(testworlds::solutionPath(pdef)->length(), s.optimal, tol);
-                expanded[k] = planner->getExpandedNodes();
+                const testworlds::LatticeResult r =
+                    k == 0 ? testworlds::runLattice<bgonav::GridAStar>(si, {a.x(), a.y(), 0}, {b.x(), b.y(), 0})
+                           : testworlds::runLattice<bgonav::GridDijkstra>(si, {a.x(), a.y(), 0}, {b.x(), b.y(), 0});
+                ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
+                EXPECT_NEAR(r.length, s.optimal, tol);
+                expanded[k] = r.expanded;
             }
             EXPECT_GE(expanded[1], expanded[0]);
         }

@@ -71,18 +71,14 @@ TEST(GridSearchOnVoxelWorld, AStarReproducesTheWarframeOptima)
         std::uint64_t expanded[2] = {0, 0};
         for (int k = 0; k < (alsoDijkstra ? 2 : 1); ++k)
         {
-            auto pdef = testworlds::problem(si, {a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()});
-            std::unique_ptr<bgonav::GridSearch> planner;
-            if (k == 0)
-                planner = std::make_unique<bgonav::GridAStar>(si);
-            else
-                planner = std::make_unique<bgonav::GridDijkstra>(si);
-            planner->setResolution(1.0);
-            planner->setProblemDefinition(pdef);
-            ASSERT_EQ(planner->solve(ob::timedPlannerTerminationCondition(60.0)), ob::PlannerStatus::EXACT_SOLUTION);
-            EXPECT_NEAR(testworlds::solutionPath(pdef)->length(), p.optimal, tol);
-            EXPECT_TRUE(testworlds::solutionPath(pdef)->check());
-            expanded[k] = planner->getExpandedNodes();
+            const testworlds::Vec from{a.x(), a.y(), a.z()}, to{b.x(), b.y(), b.z()};
+            const testworlds::LatticeResult r = k == 0
+                                                    ? testworlds::runLattice<bgonav::GridAStar>(si, from, to, 1.0, 60.0)
+                                                    : testworlds::runLattice<bgonav::GridDijkstra>(si, from, to, 1.0, 60.0);
+            ASSERT_EQ(r.status, ob::PlannerStatus::EXACT_SOLUTION);
+            EXPECT_NEAR(r.length, p.optimal, tol);
+            EXPECT_TRUE(r.path->check());
+            expanded[k] = r.expanded;
         }
         if (alsoDijkstra)
         {
