@@ -142,13 +142,8 @@ void bgonav::validateBenchRequest(const BenchRequest &request)
     for (const auto &name : request.planners)
     {
         if (std::find(known.begin(), known.end(), name) == known.end())
-        {
-            std::string list;
-            for (const auto &k : known)
-                list += (list.empty() ? "" : ", ") + k;
-            throw InputError("", "--planners",
-                             "unknown planner '" + name + "'" + didYouMean(name, known) + "; expected one of: " + list);
-        }
+            throw InputError("", "--planners", "unknown planner '" + name + "'" + didYouMean(name, known) +
+                                                   "; expected one of: " + joinNames(known));
         if (!seen.insert(name).second)
             throw InputError("", "--planners", "planner '" + name + "' is listed twice");
     }

@@ -114,12 +114,9 @@ void bgonav::applyPlannerParam(ob::Planner &planner, const std::string &plannerN
             return;
         std::vector<std::string> names;
         params.getParamNames(names);
-        std::string list;
-        for (const auto &name : names)
-            list += (list.empty() ? "" : ", ") + name;
         throw InputError(file, field,
                          "planner '" + plannerName + "' has no parameter '" + key + "'" + didYouMean(key, names) +
-                             "; its parameters are: " + list);
+                             "; its parameters are: " + joinNames(names));
     }
     if (readsAsNumber(params[key].getValue()) && !readsAsNumber(value))
         throw InputError(file, field, "expected a number, got '" + value + "'");

@@ -25,14 +25,6 @@ namespace og = ompl::geometric;
 
 namespace
 {
-    std::string joinNames(const std::vector<std::string> &names)
-    {
-        std::string out;
-        for (const auto &name : names)
-            out += (out.empty() ? "" : ", ") + name;
-        return out;
-    }
-
     /** \brief Every parameter name some registered planner declares. A scenario's `planner:` block may carry
         defaults meant for other planners than the one run, but a key that none of them knows is a typo. */
     const std::set<std::string> &parametersOfAnyPlanner()

@@ -61,9 +61,6 @@ ob::PlannerPtr bgonav::allocatePlanner(const std::string &name, const ob::SpaceI
         if (entry.name == name)
             return entry.allocate(si);
     const std::vector<std::string> names = plannerNames();
-    std::string expected;
-    for (const auto &n : names)
-        expected += (expected.empty() ? "" : ", ") + n;
     throw InputError("", "planner", "unknown planner '" + name + "'" + didYouMean(name, names) + "; expected one of: " +
-                                        expected);
+                                        joinNames(names));
 }

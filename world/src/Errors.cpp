@@ -1,6 +1,7 @@
 #include "bgonav/world/Errors.h"
 
 #include <algorithm>
+#include <iterator>
 #include <utility>
 #include <vector>
 
@@ -72,10 +73,9 @@ namespace
     [[noreturn]] void throwUnknownKey(const std::string &file, const std::string &field, const std::string &key,
                                       const Keys &known)
     {
-        std::string list;
-        for (const auto &k : known)
-            list += (list.empty() ? "" : ", ") + std::string(k);
-        throw bgonav::InputError(file, field, "unknown key" + guessFor(key, known) + "; expected one of: " + list);
+        const std::vector<std::string> names(std::begin(known), std::end(known));
+        throw bgonav::InputError(file, field,
+                                 "unknown key" + guessFor(key, known) + "; expected one of: " + bgonav::joinNames(names));
     }
 }  // namespace
 
@@ -100,4 +100,12 @@ void bgonav::requireKnownKey(const std::string &file, const std::string &field, 
 std::string bgonav::didYouMean(const std::string &key, const std::vector<std::string> &known)
 {
     return guessFor(key, known);
+}
+
+std::string bgonav::joinNames(const std::vector<std::string> &names)
+{
+    std::string out;
+    for (const auto &name : names)
+        out += (out.empty() ? "" : ", ") + name;
+    return out;
 }

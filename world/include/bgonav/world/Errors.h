@@ -37,4 +37,6 @@ namespace bgonav
     /** \brief " (did you mean 'K'?)" for the known key K closest to `key` when it is at most two edits away,
         else "": for messages that list the known keys in their own words. */
     std::string didYouMean(const std::string &key, const std::vector<std::string> &known);
+    /** \brief "a, b, c": the names as an error message lists the known choices. */
+    std::string joinNames(const std::vector<std::string> &names);
 }  // namespace bgonav
