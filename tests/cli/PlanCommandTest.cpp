@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "CliTestSupport.h"
+#include "support/BoxClearance.h"
 #include "bgonav/world/Scenario.h"
 
 using cli_test::runTool;
@@ -246,6 +247,15 @@ TEST(PlanCommand, A3DMapScenarioPlansRepeatablyInItsVoxelsAndDrawsATopView)
         {
             EXPECT_NEAR(path.front()[k], scenario.start[k], 1e-9);
             EXPECT_NEAR(path.back()[k], scenario.goal[k], 1e-9);
+        }
+        // Every segment keeps the planning radius from every box of the scenario (checked without the World).
+        for (std::size_t j = 1; j < path.size(); ++j)
+        {
+            const Eigen::Vector3d a(path[j - 1][0], path[j - 1][1], path[j - 1][2]);
+            const Eigen::Vector3d b(path[j][0], path[j][1], path[j][2]);
+            for (const bgonav::Box &box : scenario.boxes)
+                ASSERT_GE(box_clearance::segmentBoxDistance(a, b, box), scenario.planningRadius() - 1e-9)
+                    << "run " << i << " segment " << j;
         }
     }
     const std::string svg = cli_test::readText(dir.file("a.svg"));

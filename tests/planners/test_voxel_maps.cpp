@@ -1,7 +1,7 @@
 // BGO-RRT and BGO-RRT-Connect in 3D on the public voxel maps (Moving AI's Warframe "Complex", ETH's OctoMap
 // forest), through the scenario files in maps/ and the project's FCL validity. Every returned path is audited
-// here without the World: exactly (BoxWorldFixture's Liang-Barsky test) against the merged boxes themselves, and for the clearance
-// the UAV needs, by the distance of points every 2 cm along it to every box.
+// here without the World: exactly (BoxWorldFixture's Liang-Barsky test) against the merged boxes themselves, and
+// for the clearance the UAV needs, by each segment's distance to every box (support/BoxClearance.h).
 
 #include <algorithm>
 #include <array>
@@ -14,6 +14,7 @@
 #include <ompl/util/Console.h>
 
 #include "BoxWorldFixture.h"
+#include "support/BoxClearance.h"
 #include "bgonav/ompl_plugins/BGORRT.h"
 #include "bgonav/ompl_plugins/BGORRTConnect.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -37,13 +38,8 @@ namespace
         return bgotest::segmentHitsBox({a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}, aabb, true);
     }
 
-    double pointBoxDistance(const Eigen::Vector3d &p, const bgonav::Box &b)
-    {
-        return (p - p.cwiseMax(b.min).cwiseMin(b.max)).norm();
-    }
-
     /** \brief The audit: "" when the path stays inside the bounds, no segment passes through a box and every
-        sample lies at least `radius` (less 1e-9) from every box; else what is wrong. */
+        segment keeps at least `radius` (less 1e-9) from every box; else what is wrong. */
     std::string pathProblem(const og::PathGeometric &path, const bgonav::Scenario &s, double radius)
     {
         if (path.getStateCount() < 2)
@@ -58,7 +54,6 @@ namespace
             if (i + 1 == path.getStateCount())
                 break;
             const Eigen::Vector3d q = positionOf(path.getState(i + 1));
-            const int samples = std::max(1, int(std::ceil((q - p).norm() / 0.02)));
             for (const bgonav::Box &box : s.boxes)
             {
                 if (segmentEntersBox(p, q, box))
@@ -67,9 +62,8 @@ namespace
                 const Eigen::Vector3d lo = p.cwiseMin(q).array() - radius, hi = p.cwiseMax(q).array() + radius;
                 if ((box.max.array() < lo.array()).any() || (box.min.array() > hi.array()).any())
                     continue;
-                for (int k = 0; k <= samples; ++k)
-                    if (pointBoxDistance(p + (q - p) * (double(k) / samples), box) < radius - 1e-9)
-                        return where + " comes closer than the radius to a box";
+                if (box_clearance::segmentBoxDistance(p, q, box) < radius - 1e-9)
+                    return where + " comes closer than the radius to a box";
             }
         }
         return "";
@@ -141,3 +135,16 @@ TEST(VoxelMapPlanning, BGORRTConnectSolvesTheWarframeMapWithAClearPath) { solveA
 TEST(VoxelMapPlanning, BGORRTSolvesTheWarframeMapWithAClearPath) { solveAndAudit("warframe_complex.yaml", false); }
 TEST(VoxelMapPlanning, BGORRTConnectSolvesTheForestWithAClearPath) { solveAndAudit("forest0.yaml", true); }
 TEST(VoxelMapPlanning, BGORRTSolvesTheForestWithAClearPath) { solveAndAudit("forest0.yaml", false); }
+
+TEST(VoxelMapPlanning, TheAuditsClearanceIsTheSegmentsTrueDistance)
+{
+    bgonav::Box unit;
+    unit.max = Eigen::Vector3d::Ones();
+    // Past a face, past an edge, past a corner, through the box, and a segment whose ends are both far but whose
+    // middle comes close.
+    EXPECT_NEAR(box_clearance::segmentBoxDistance({2, -1, 0.5}, {2, 2, 0.5}, unit), 1.0, 1e-9);
+    EXPECT_NEAR(box_clearance::segmentBoxDistance({1.5, 1.5, -1}, {1.5, 1.5, 3}, unit), std::sqrt(0.5), 1e-9);
+    EXPECT_NEAR(box_clearance::segmentBoxDistance({2, 2, 2}, {3, 3, 3}, unit), std::sqrt(3.0), 1e-9);
+    EXPECT_NEAR(box_clearance::segmentBoxDistance({-1, 0.5, 0.5}, {2, 0.5, 0.5}, unit), 0.0, 1e-9);
+    EXPECT_NEAR(box_clearance::segmentBoxDistance({-5, 1.2, 0.5}, {6, 1.2, 0.5}, unit), 0.2, 1e-9);
+}
