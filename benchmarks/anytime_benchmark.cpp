@@ -1,7 +1,9 @@
 // Anytime benchmark (issue 4): how long each planner takes until it holds a path within 5 % of the best length
 // known for the problem. BGO-RRT-Connect's first solution (with its own pruning, tightening and B-spline), at its
 // defaults and at the large-map setting (graph_neighbors 6, explore_factor 4: more exploration after the first
-// connection and the shortest path over the explored states; see BGORRTConnect.h), against OMPL's RRTConnect +
+// connection and the shortest path over the explored states; see BGORRTConnect.h), and in anytime mode (the
+// defaults' first path, then the graph searched each time the trees grew by 1.25, every shorter path timed in the
+// intermediate-solution callback like RRT*'s), against OMPL's RRTConnect +
 // PathSimplifier::simplifyMax (time = solve + simplify) at the scenario's range and at OMPL's
 // automatic range, and against RRT* and BIT*, which run for the whole budget and report every improvement through
 // ProblemDefinition::setIntermediateSolutionCallback (the time of an improvement is taken inside the callback).
@@ -61,6 +63,7 @@
 #include "BenchmarkProvenance.h"
 #include "BenchmarkStats.h"
 #include "bgonav/harness/BenchSetup.h"
+#include "bgonav/ompl_plugins/BGORRTConnect.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
 
@@ -246,6 +249,13 @@ namespace
              "bgo-rrt-connect",
              {{"graph_neighbors", kLargeMapNeighbors}, {"explore_factor", kLargeMapExplore}},
              Kind::FirstSolution,
+             true},
+            // One setting for every map: the defaults' first path, then the graph over ever more states.
+            {"BGO-RRT-Connect anytime (graph_neighbors " + std::to_string(bgonav::BGORRTConnect::kAnytimeGraphNeighbors) +
+                 ", anytime_growth 1.25)",
+             "bgo-rrt-connect",
+             {{"anytime", "1"}, {"anytime_growth", "1.25"}},
+             Kind::Anytime,
              true}};
         const auto range = problem.bgoDefaults.find("range");
         if (range != problem.bgoDefaults.end())
@@ -368,7 +378,11 @@ int main(int argc, char **argv)
        << "graph_neighbors " << kLargeMapNeighbors << " and explore_factor " << kLargeMapExplore << " (off by "
        << "default): the trees grow on to " << kLargeMapExplore << "x their size at the first connection and the "
        << "path is the shortest over the explored states, each joined to its " << kLargeMapNeighbors
-       << " nearest in each tree. Lengths are relative to the best known.\n";
+       << " nearest in each tree. Its third row is anytime mode (anytime 1: graph_neighbors "
+       << bgonav::BGORRTConnect::kAnytimeGraphNeighbors << ", explore_factor 1, anytime_growth 1.25): the same first "
+       << "path as the defaults (same seed), reported at once, then the trees grow on for the whole budget and the "
+       << "graph over them is searched each time they grew by 1.25, every shorter path timed in the callback as "
+       << "RRT*'s and BIT*'s are. Lengths are relative to the best known.\n";
 
     std::vector<std::string> verdicts;
     for (const Problem &problem : problems)
@@ -380,7 +394,7 @@ int main(int argc, char **argv)
             configs.front().label += " (--bgo-param)";
         if (oneShotOnly)
             configs.erase(std::remove_if(configs.begin(), configs.end(),
-                                         [](const Config &c) { return c.kind == Kind::Anytime; }),
+                                         [](const Config &c) { return c.kind == Kind::Anytime && !isBgo(c); }),
                           configs.end());
         std::vector<std::vector<Run>> results(configs.size());
         for (int r = 0; r < runs; ++r)

@@ -1,10 +1,12 @@
 #include "bgonav/ompl_plugins/BGORRTConnect.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
 #include <stdexcept>
 
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/tools/config/SelfConfig.h>
 
@@ -43,6 +45,30 @@ bgonav::BGORRTConnect::BGORRTConnect(const ob::SpaceInformationPtr &si)
         },
         [this] { return getExploreFactor(); });
     params_["explore_factor"].setRangeSuggestion("1.:.5:16.");
+    params_.declareParam<bool>(
+        "anytime", [this](bool anytime) { setAnytime(anytime); }, [this] { return getAnytime(); });
+    params_["anytime"].setRangeSuggestion("0,1");
+    params_.declareParam<double>(
+        "anytime_growth",
+        [this](double growth)
+        {
+            if (!setAnytimeGrowth(growth))
+                throw std::invalid_argument("anytime_growth must be a finite value > 1");
+        },
+        [this] { return getAnytimeGrowth(); });
+    params_["anytime_growth"].setRangeSuggestion("1.05:.05:4.");
+}
+
+bool bgonav::BGORRTConnect::setAnytimeGrowth(double growth)
+{
+    if (!(growth > 1.) || !std::isfinite(growth))
+    {
+        OMPL_ERROR("%s: refused anytime_growth = %g (expected a finite value > 1); keeping %g", getName().c_str(),
+                   growth, anytimeGrowth_);
+        return false;
+    }
+    anytimeGrowth_ = growth;
+    return true;
 }
 
 bool bgonav::BGORRTConnect::setExploreFactor(double factor)
@@ -100,6 +126,12 @@ void bgonav::BGORRTConnect::setup()
                   getName().c_str(), si_->getStateSpace()->getName().c_str());
     }
     settings_.setOwner(getName());
+    if (anytime_ && graphNeighbors_ == 0)
+    {
+        // Without the graph, growing on cannot shorten the first connection's path.
+        graphNeighbors_ = kAnytimeGraphNeighbors;
+        OMPL_INFORM("%s: anytime needs graph_neighbors > 0; using %u", getName().c_str(), graphNeighbors_);
+    }
     if (exploreFactor_ > 1. && graphNeighbors_ == 0)
         OMPL_WARN("%s: explore_factor = %g has no effect without graph_neighbors > 0 (the path would still be the "
                   "first connection's)",
@@ -288,10 +320,49 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
     const PostProcessingSteps steps{settings_.getPrune(), settings_.getTighten(), settings_.getSmooth()};
     // The graph search joins states without the turn test, so it is left out under kinematic constraints.
     const bool useGraph = graphNeighbors_ > 0 && !kc.any();
+    const bool anytime = anytime_ && useGraph;
     const double goalBias = settings_.getGoalBias();
-
-    while (!ptc)
+    double bestLength = std::numeric_limits<double>::infinity();
+    bool objectiveSatisfied = false;
+    auto roadmap = std::make_unique<ExploredRoadmap>(si_);
+    // Reports a processed path: the problem definition keeps it, the intermediate-solution callback (as RRT*
+    // and BIT* call it) hears of it. Only a shorter path than the best so far is reported.
+    auto report = [&](const std::shared_ptr<og::PathGeometric> &path)
     {
+        const double length = path->length();
+        if (!(length < bestLength))
+            return;
+        bestLength = length;
+        pdef_->addSolutionPath(path, false, 0., getName());
+        solved = true;
+        const ob::OptimizationObjectivePtr objective = pdef_->hasOptimizationObjective()
+                                                           ? pdef_->getOptimizationObjective()
+                                                           : nullptr;
+        const ob::Cost cost = objective ? path->cost(objective) : ob::Cost(length);
+        objectiveSatisfied = objective && objective->isSatisfied(cost);
+        if (const auto &callback = pdef_->getIntermediateSolutionCallback())
+        {
+            const std::vector<ob::State *> &states = path->getStates();
+            callback(this, std::vector<const ob::State *>(states.begin(), states.end()), cost);
+        }
+    };
+
+    while (!ptc && !objectiveSatisfied)
+    {
+        if (anytime && firstPath && tStart_->size() + tGoal_->size() >= exploreTarget)
+        {
+            // One anytime stage: the shortest path over everything explored so far; the next after anytime_growth
+            // times the states.
+            auto path = treePath(bridges_[firstBridge].first, bridges_[firstBridge].second);
+            if (shortestExploredPath(*roadmap, *path, bridges_[firstBridge].first, bridges_[firstBridge].second, ptc))
+            {
+                postProcessPath(*path, steps, kc, ptc);
+                report(path);
+            }
+            exploreTarget = std::max(exploreTarget + 1, static_cast<std::size_t>(std::ceil(
+                                                            anytimeGrowth_ * static_cast<double>(exploreTarget))));
+            continue;
+        }
         TreeData &tree = startTree_ ? tStart_ : tGoal_;
         tgi.start = startTree_;
         startTree_ = !startTree_;
@@ -367,7 +438,7 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
             exploreTarget = static_cast<std::size_t>(
                 std::ceil(exploreFactor_ * static_cast<double>(tStart_->size() + tGoal_->size())));
         // With the graph search, states grown after the first connection are more routes to choose from.
-        if (!useGraph || tStart_->size() + tGoal_->size() >= exploreTarget)
+        if (!useGraph || (!anytime && tStart_->size() + tGoal_->size() >= exploreTarget))
             break;
         if (!firstPath)
         {
@@ -375,28 +446,20 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
             // explore still returns it, processed.
             firstPath = treePath(startMotion, goalMotion);
             postProcessPath(*firstPath, steps, kc, ptc);
-            pdef_->addSolutionPath(firstPath, false, 0., getName());
-            solved = true;
+            report(firstPath);
         }
     }
 
-    if (bridges_.size() > firstBridge)
+    if (bridges_.size() > firstBridge && !anytime)
     {
         // The path of this call's first connection; the graph search may replace it by a shorter one.
         const auto [startMotion, goalMotion] = bridges_[firstBridge];
         auto path = treePath(startMotion, goalMotion);
-        const bool graphed = useGraph && shortestExploredPath(*path, startMotion, goalMotion, ptc);
-        if (!firstPath)
+        const bool graphed = useGraph && shortestExploredPath(*roadmap, *path, startMotion, goalMotion, ptc);
+        if (!firstPath || graphed)
         {
             postProcessPath(*path, steps, kc, ptc);
-            pdef_->addSolutionPath(path, false, 0., getName());
-            solved = true;
-        }
-        else if (graphed)
-        {
-            postProcessPath(*path, steps, kc, ptc);
-            if (path->length() < firstPath->length())
-                pdef_->addSolutionPath(path, false, 0., getName());
+            report(path);
         }
     }
 
@@ -424,41 +487,58 @@ std::shared_ptr<og::PathGeometric> bgonav::BGORRTConnect::treePath(const Motion 
     return path;
 }
 
-bool bgonav::BGORRTConnect::shortestExploredPath(og::PathGeometric &path, const Motion *startMotion,
-                                                 const Motion *goalMotion, const ob::PlannerTerminationCondition &ptc)
+struct bgonav::BGORRTConnect::ExploredRoadmap
 {
-    ExploredGraph graph(si_);
+    explicit ExploredRoadmap(const ob::SpaceInformationPtr &si) : graph(si)
+    {
+    }
+    ExploredGraph graph;
+    std::unordered_map<const Motion *, std::size_t> index;
+    std::size_t bridgesAdded{0};
+};
+
+bool bgonav::BGORRTConnect::shortestExploredPath(ExploredRoadmap &roadmap, og::PathGeometric &path,
+                                                 const Motion *startMotion, const Motion *goalMotion,
+                                                 const ob::PlannerTerminationCondition &ptc)
+{
+    ExploredGraph &graph = roadmap.graph;
+    auto &index = roadmap.index;
+    // Only states grown since the last search join the graph; edges already checked keep their verdict.
     std::vector<Motion *> starts, goals;
     tStart_->list(starts);
     tGoal_->list(goals);
-    std::unordered_map<const Motion *, std::size_t> index;
-    index.reserve(starts.size() + goals.size());
+    const std::size_t firstFresh = graph.vertexCount();
+    std::vector<Motion *> fresh;
     for (const auto *list : {&starts, &goals})
         for (Motion *m : *list)
-            index.emplace(m, graph.addVertex(m->state));
-    // Tree edges in path order: start tree parent -> child, goal tree child -> parent; and the junction.
+            if (index.emplace(m, graph.vertexCount()).second)
+            {
+                graph.addVertex(m->state);
+                fresh.push_back(m);
+            }
+    // Tree edges in path order: start tree parent -> child, goal tree child -> parent; and the junctions.
     for (Motion *m : starts)
-        if (m->parent)
+        if (m->parent && index.at(m) >= firstFresh)
             graph.addKnownEdge(index.at(m->parent), index.at(m));
     for (Motion *m : goals)
-        if (m->parent)
+        if (m->parent && index.at(m) >= firstFresh)
             graph.addKnownEdge(index.at(m), index.at(m->parent));
-    for (const auto &[from, to] : bridges_)
-        graph.addKnownEdge(index.at(from), index.at(to));
+    for (; roadmap.bridgesAdded < bridges_.size(); ++roadmap.bridgesAdded)
+        graph.addKnownEdge(index.at(bridges_[roadmap.bridgesAdded].first),
+                           index.at(bridges_[roadmap.bridgesAdded].second));
 
     std::vector<Motion *> neighbours;
-    for (const auto *list : {&starts, &goals})
-        for (Motion *m : *list)
+    for (Motion *m : fresh)
+    {
+        if (ptc)
+            return false;
+        for (TreeData *tree : {&tStart_, &tGoal_})
         {
-            if (ptc)
-                return false;
-            for (TreeData *tree : {&tStart_, &tGoal_})
-            {
-                (*tree)->nearestK(m, graphNeighbors_ + 1, neighbours);
-                for (Motion *n : neighbours)
-                    graph.addCandidatePair(index.at(m), index.at(n));
-            }
+            (*tree)->nearestK(m, graphNeighbors_ + 1, neighbours);
+            for (Motion *n : neighbours)
+                graph.addCandidatePair(index.at(m), index.at(n));
         }
+    }
 
     auto rootOf = [](const Motion *m)
     {

@@ -12,10 +12,6 @@ namespace
     constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
     constexpr double kInf = std::numeric_limits<double>::infinity();
 
-    std::uint64_t key(std::size_t from, std::size_t to)
-    {
-        return (std::uint64_t(from) << 32) | std::uint64_t(to);
-    }
 }  // namespace
 
 std::size_t bgonav::ExploredGraph::addVertex(const ob::State *state)
@@ -27,9 +23,11 @@ std::size_t bgonav::ExploredGraph::addVertex(const ob::State *state)
 
 std::size_t bgonav::ExploredGraph::addEdge(std::size_t from, std::size_t to, Status status)
 {
-    const auto [it, inserted] = edgeIndex_.emplace(key(from, to), edges_.size());
-    if (!inserted)
-        return it->second;
+    // Degrees stay small (tree edges and 2 (k + 1) candidates each way), so a scan beats a hash of every edge,
+    // which for 10^5 states took longer to free than a search took to run.
+    for (std::size_t e : out_[from])
+        if (edges_[e].to == to)
+            return e;
     edges_.push_back({to, si_->distance(states_[from], states_[to]), status});
     edgeFrom_.push_back(from);
     out_[from].push_back(edges_.size() - 1);

@@ -13,8 +13,10 @@
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -123,6 +125,29 @@ TEST(DeterminismChild, PlanWithSeedFromEnvironment)
             }
             file << '\n';
         }
+    // anytime: the sequence of reported lengths (a count of reports ends the solve, not the clock)
+    for (int run = 0; run < 2; ++run)
+    {
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        pdef->setStartAndGoalStates(stateAt(si, SpaceKind::R2, {0, 0, 0}), stateAt(si, SpaceKind::R2, {85, 30, 0}));
+        std::vector<double> costs;
+        pdef->setIntermediateSolutionCallback([&costs](const ob::Planner *, const std::vector<const ob::State *> &,
+                                                       const ob::Cost cost) { costs.push_back(cost.value()); });
+        auto planner = bgonav::allocatePlanner("bgo-rrt-connect", si);
+        for (const char *key : {"prune", "smooth"})
+            ASSERT_TRUE(planner->params().setParam(key, "false"));
+        ASSERT_TRUE(planner->params().setParam("range", "2"));
+        ASSERT_TRUE(planner->params().setParam("anytime", "1"));
+        planner->setProblemDefinition(pdef);
+        ASSERT_EQ(planner->solve(ob::plannerOrTerminationCondition(
+                      ob::PlannerTerminationCondition([&costs] { return costs.size() >= 3; }),
+                      ob::timedPlannerTerminationCondition(60.))),
+                  ob::PlannerStatus::EXACT_SOLUTION);
+        file << "anytime";
+        for (double c : costs)
+            file << ' ' << c;
+        file << '\n';
+    }
 }
 
 TEST(Determinism, SameSeedSamePathsAcrossProcesses)

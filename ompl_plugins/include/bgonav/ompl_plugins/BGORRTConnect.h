@@ -49,6 +49,12 @@ namespace bgonav
          Measured in benchmarks/anytime_benchmark (docs/anytime.md): on AcrosstheCape k = 6, f = 4 (the
          "large-map setting") reach 5 % of the optimum in most runs in 0.6-0.7 s; on small maps the first path
          is already within 5 % and the graph costs more than it gains, hence off by default.
+       - `anytime` (off by default): one setting for maps of both kinds. The first connection's processed path is
+         reported at once, as without it; then the trees grow on and the graph is searched each time they grow by
+         `anytime_growth` (1.25), every shorter path reported through the intermediate-solution callback (and
+         added to the problem definition), until the termination condition
+         or a satisfied optimization objective ends the solve (as RRT* and BIT* run). The graph is kept between
+         searches: new states join it with their neighbours, checked edges are not checked again.
        - Goals: any GoalSampleableRegion (GoalState, GoalStates, GoalLazySamples); other goals give
          UNRECOGNIZED_GOAL_TYPE, as RRTConnect does.
 
@@ -106,6 +112,25 @@ namespace bgonav
             exploration still leaves a processed path. Refused (false, OMPL_ERROR, old value kept) below 1 or not finite. */
         bool setExploreFactor(double factor);
         double getExploreFactor() const { return exploreFactor_; }
+        /** \brief Anytime mode (off by default): after the first connection's processed path, the trees keep
+            growing until the termination condition (or until the problem's optimization objective is satisfied),
+            and each time they hold explore_factor x g^i times the states they held at the first connection
+            (g = anytime_growth, i = 0, 1, 2, ...) the shortest path over the explored graph is processed and
+            reported if shorter:
+            added to the problem definition and passed to its intermediate-solution callback, as RRT* and BIT* do.
+            Needs graph_neighbors > 0 (setup() sets kAnytimeGraphNeighbors when it is 0); off under kinematic
+            constraints, like the graph. Stages are counted in states, so the same seed gives the same sequence
+            of paths; which of them a time limit lets through depends on the machine. */
+        void setAnytime(bool anytime) { anytime_ = anytime; }
+        bool getAnytime() const { return anytime_; }
+        /** \brief Growth of the trees between two searches of anytime mode (default 1.25: on Berlin_0_256's first
+            validation query, 10 runs, 2 / 1.4 / 1.2 / 1.1 reached 5 % in a median 270 / 204 / 146 / 236 ms; on
+            AcrosstheCape 2 and 1.25 were level). Refused (false, OMPL_ERROR, old value kept) at or below 1 or not
+            finite. */
+        bool setAnytimeGrowth(double growth);
+        double getAnytimeGrowth() const { return anytimeGrowth_; }
+        /** \brief graph_neighbors that setup() uses for anytime mode when none is set (the large-map setting's k). */
+        static constexpr unsigned int kAnytimeGraphNeighbors = 6;
         unsigned long failedExtensions() const { return failedExtensions_; }
 
     protected:
@@ -152,11 +177,16 @@ namespace bgonav
         bool edgeAllowed(const Motion *from, const ompl::base::State *to) const;
         /** \brief Turn at the junction of the two trees (startMotion and goalMotion hold the same state). */
         bool junctionAllowed(const Motion *startMotion, const Motion *goalMotion) const;
+        /** \brief The graph over the explored states of one solve() call, grown at each search. */
+        struct ExploredRoadmap;
         /** \brief Replaces path (the trees' own, startMotion -> goalMotion the junction) by the shortest path over
             both trees' states joined to their graphNeighbors_ nearest in each tree (ExploredGraph, lazily
-            checked). Never longer; left unchanged (false) if ptc fires. */
-        bool shortestExploredPath(ompl::geometric::PathGeometric &path, const Motion *startMotion,
-                                  const Motion *goalMotion, const ompl::base::PlannerTerminationCondition &ptc);
+            checked). States added to the trees since the last call on roadmap join it with their neighbours;
+            edges it checked before are not checked again. Never longer; left unchanged (false) if ptc fires
+            (the roadmap is then incomplete and must not be searched again). */
+        bool shortestExploredPath(ExploredRoadmap &roadmap, ompl::geometric::PathGeometric &path,
+                                  const Motion *startMotion, const Motion *goalMotion,
+                                  const ompl::base::PlannerTerminationCondition &ptc);
         /** \brief The trees' own path through the connection startMotion -> goalMotion (same state kept once). */
         std::shared_ptr<ompl::geometric::PathGeometric> treePath(const Motion *startMotion,
                                                                  const Motion *goalMotion) const;
@@ -182,6 +212,8 @@ namespace bgonav
         bool exactValidation_{false};
         unsigned int graphNeighbors_{0};
         double exploreFactor_{1.};
+        bool anytime_{false};
+        double anytimeGrowth_{1.25};
         ompl::RNG rng_;
     };
 }  // namespace bgonav

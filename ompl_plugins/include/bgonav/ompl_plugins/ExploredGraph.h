@@ -2,7 +2,6 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -81,7 +80,6 @@ namespace bgonav
         std::vector<Edge> edges_;
         std::vector<std::size_t> edgeFrom_;
         std::vector<std::vector<std::size_t>> out_;
-        std::unordered_map<std::uint64_t, std::size_t> edgeIndex_;
         std::size_t checked_{0}, refuted_{0};
     };
 }  // namespace bgonav
