@@ -36,13 +36,13 @@ namespace bgonav::reproduce
             {"scaling.md", "Scaling: time and memory as the map and the number of obstacles grow",
              "scaling_benchmark --out " + dir + "/scaling.md"},
             {"anytime.md", "Anytime: time to a path near the best known length",
-             "anytime_benchmark --out " + dir + "/anytime.md"},
+             "anytime_benchmark --runs 15 --out " + dir + "/anytime.md"},
             {"anytime_heldout.md", "Anytime on held-out problems: the large-map setting where it was not chosen",
-             "anytime_benchmark --held-out --runs 20 --out " + dir + "/anytime_heldout.md"},
-            {"anytime_validation.md", "Anytime on validation maps: maps no setting was chosen on",
-             "anytime_benchmark --validation --runs 20 --out " + dir + "/anytime_validation.md"},
+             "anytime_benchmark --held-out --runs 15 --out " + dir + "/anytime_heldout.md"},
+            {"anytime_validation.md", "Anytime on validation maps: no first-solution setting was chosen on them (anytime_growth was, on Berlin_0_256)",
+             "anytime_benchmark --validation --runs 15 --out " + dir + "/anytime_validation.md"},
             {"anytime_3d.md", "Anytime on the public 3D maps",
-             "anytime_benchmark --3d --runs 20 --out " + dir + "/anytime_3d.md"},
+             "anytime_benchmark --3d --runs 15 --out " + dir + "/anytime_3d.md"},
         };
     }
 
