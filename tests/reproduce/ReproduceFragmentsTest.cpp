@@ -82,7 +82,7 @@ TEST_F(Fragments, MissingFragmentGivesOneLineWithTheCommandThatWritesIt)
         }
         EXPECT_NE(f.command.find("--out " + dir() + "/" + f.file), std::string::npos) << f.command;
     }
-    EXPECT_NE(md.find("anytime_benchmark --out "), std::string::npos);
+    EXPECT_NE(md.find("anytime_benchmark --runs 15 --out "), std::string::npos);
     EXPECT_NE(md.find("scaling_benchmark --out "), std::string::npos);
 }
 
