@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
@@ -308,6 +309,21 @@ namespace bgotest
     {
         return {{{20, 0, 0}, {30, 70, 15}}, {{50, 30, 0}, {60, 100, 15}}, {{35, 80, 0}, {45, 95, 15}},
                 {{70, 5, 0}, {80, 20, 15}}};
+    }
+
+    /** Connections between the two trees in a bidirectional planner's data: edges from a start-tree vertex (tag 1)
+        to a goal-tree vertex (tag 2), as BGORRTConnect exports its bridges. */
+    inline int treeBridges(const ob::PlannerData &data)
+    {
+        int count = 0;
+        for (unsigned int i = 0; i < data.numVertices(); ++i)
+        {
+            std::vector<unsigned int> out;
+            data.getEdges(i, out);
+            for (unsigned int j : out)
+                count += data.getVertex(i).getTag() == 1 && data.getVertex(j).getTag() == 2 ? 1 : 0;
+        }
+        return count;
     }
 
     inline double dist(const P3 &a, const P3 &b)

@@ -62,15 +62,7 @@ namespace
         {
             ob::PlannerData data(si);
             planner->getPlannerData(data);
-            int count = 0;
-            for (unsigned int i = 0; i < data.numVertices(); ++i)
-            {
-                std::vector<unsigned int> out;
-                data.getEdges(i, out);
-                for (unsigned int j : out)
-                    count += data.getVertex(i).getTag() == 1 && data.getVertex(j).getTag() == 2 ? 1 : 0;
-            }
-            return count;
+            return treeBridges(data);
         }
     };
 }  // namespace

@@ -200,15 +200,7 @@ TEST(BGORRTConnectGraph, ExploreFactorGrowsTheTreesAfterTheFirstConnectionAndRef
             ob::PlannerData data(si);
             planner->getPlannerData(data);
             states.push_back(data.numVertices());
-            int bridges = 0;
-            for (unsigned int i = 0; i < data.numVertices(); ++i)
-            {
-                std::vector<unsigned int> out;
-                data.getEdges(i, out);
-                for (unsigned int j : out)
-                    bridges += data.getVertex(i).getTag() == 1 && data.getVertex(j).getTag() == 2 ? 1 : 0;
-            }
-            bridged += bridges > 1 ? 1 : 0;
+            bridged += treeBridges(data) > 1 ? 1 : 0;
         }
         std::sort(states.begin(), states.end());
         return std::make_pair(states[2], bridged);
