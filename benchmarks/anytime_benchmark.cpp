@@ -82,6 +82,8 @@ namespace
     // k 4 / f 4 reached 5 % in 5/10, k 6 / f 4 in 9/10 at about 0.9 s, k 10 / f 4 in 9/10 at about 1.2 s).
     constexpr const char *kLargeMapNeighbors = "6";
     constexpr const char *kLargeMapExplore = "4";
+    // The anytime row's growth between graph searches, set explicitly so that the label stays true.
+    constexpr const char *kAnytimeGrowth = "1.25";
 
     enum class Kind
     {
@@ -252,9 +254,9 @@ namespace
              true},
             // One setting for every map: the defaults' first path, then the graph over ever more states.
             {"BGO-RRT-Connect anytime (graph_neighbors " + std::to_string(bgonav::BGORRTConnect::kAnytimeGraphNeighbors) +
-                 ", anytime_growth 1.25)",
+                 ", anytime_growth " + kAnytimeGrowth + ")",
              "bgo-rrt-connect",
-             {{"anytime", "1"}, {"anytime_growth", "1.25"}},
+             {{"anytime", "1"}, {"anytime_growth", kAnytimeGrowth}},
              Kind::Anytime,
              true}};
         const auto range = problem.bgoDefaults.find("range");
@@ -379,9 +381,10 @@ int main(int argc, char **argv)
        << "default): the trees grow on to " << kLargeMapExplore << "x their size at the first connection and the "
        << "path is the shortest over the explored states, each joined to its " << kLargeMapNeighbors
        << " nearest in each tree. Its third row is anytime mode (anytime 1: graph_neighbors "
-       << bgonav::BGORRTConnect::kAnytimeGraphNeighbors << ", explore_factor 1, anytime_growth 1.25): the same first "
-       << "path as the defaults (same seed), reported at once, then the trees grow on for the whole budget and the "
-       << "graph over them is searched each time they grew by 1.25, every shorter path timed in the callback as "
+       << bgonav::BGORRTConnect::kAnytimeGraphNeighbors << ", explore_factor 1, anytime_growth " << kAnytimeGrowth
+       << "): the same first path as the defaults (same seed), reported at once, then the trees grow on for the "
+       << "whole budget and the graph over them is searched each time they grew by " << kAnytimeGrowth
+       << ", every shorter path timed in the callback as "
        << "RRT*'s and BIT*'s are. Lengths are relative to the best known.\n";
 
     std::vector<std::string> verdicts;

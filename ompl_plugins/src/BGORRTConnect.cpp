@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <unordered_map>
 #include <stdexcept>
+#include <unordered_map>
+#include <utility>
 
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -324,7 +325,7 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
     const double goalBias = settings_.getGoalBias();
     double bestLength = std::numeric_limits<double>::infinity();
     bool objectiveSatisfied = false;
-    auto roadmap = std::make_unique<ExploredRoadmap>(si_);
+    const auto roadmap = useGraph ? std::make_unique<ExploredRoadmap>(si_) : nullptr;
     // Reports a processed path: the problem definition keeps it, the intermediate-solution callback (as RRT*
     // and BIT* call it) hears of it. Only a shorter path than the best so far is reported.
     auto report = [&](const std::shared_ptr<og::PathGeometric> &path)
@@ -346,6 +347,19 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
             callback(this, std::vector<const ob::State *>(states.begin(), states.end()), cost);
         }
     };
+    // The path of this call's first connection, replaced by the explored graph's when that search completes;
+    // processed and reported unless it is the unchanged first path, which is reported already.
+    auto reportConnectionPath = [&]
+    {
+        const auto [startMotion, goalMotion] = bridges_[firstBridge];
+        auto path = treePath(startMotion, goalMotion);
+        const bool graphed = useGraph && shortestExploredPath(*roadmap, *path, startMotion, goalMotion, ptc);
+        if (!firstPath || graphed)
+        {
+            postProcessPath(*path, steps, kc, ptc);
+            report(path);
+        }
+    };
 
     while (!ptc && !objectiveSatisfied)
     {
@@ -353,12 +367,7 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
         {
             // One anytime stage: the shortest path over everything explored so far; the next after anytime_growth
             // times the states.
-            auto path = treePath(bridges_[firstBridge].first, bridges_[firstBridge].second);
-            if (shortestExploredPath(*roadmap, *path, bridges_[firstBridge].first, bridges_[firstBridge].second, ptc))
-            {
-                postProcessPath(*path, steps, kc, ptc);
-                report(path);
-            }
+            reportConnectionPath();
             exploreTarget = std::max(exploreTarget + 1, static_cast<std::size_t>(std::ceil(
                                                             anytimeGrowth_ * static_cast<double>(exploreTarget))));
             continue;
@@ -450,18 +459,9 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
         }
     }
 
+    // Anytime mode searched at its stages; a search here would only meet the termination condition.
     if (bridges_.size() > firstBridge && !anytime)
-    {
-        // The path of this call's first connection; the graph search may replace it by a shorter one.
-        const auto [startMotion, goalMotion] = bridges_[firstBridge];
-        auto path = treePath(startMotion, goalMotion);
-        const bool graphed = useGraph && shortestExploredPath(*roadmap, *path, startMotion, goalMotion, ptc);
-        if (!firstPath || graphed)
-        {
-            postProcessPath(*path, steps, kc, ptc);
-            report(path);
-        }
-    }
+        reportConnectionPath();
 
     si_->freeState(tgi.xstate);
     si_->freeState(rstate);
@@ -504,41 +504,42 @@ bool bgonav::BGORRTConnect::shortestExploredPath(ExploredRoadmap &roadmap, og::P
     ExploredGraph &graph = roadmap.graph;
     auto &index = roadmap.index;
     // Only states grown since the last search join the graph; edges already checked keep their verdict.
-    std::vector<Motion *> starts, goals;
-    tStart_->list(starts);
-    tGoal_->list(goals);
-    const std::size_t firstFresh = graph.vertexCount();
-    std::vector<Motion *> fresh;
-    for (const auto *list : {&starts, &goals})
-        for (Motion *m : *list)
+    std::vector<Motion *> freshStarts, freshGoals;
+    for (auto [tree, fresh] : {std::pair{&tStart_, &freshStarts}, std::pair{&tGoal_, &freshGoals}})
+    {
+        std::vector<Motion *> motions;
+        (*tree)->list(motions);
+        for (Motion *m : motions)
             if (index.emplace(m, graph.vertexCount()).second)
             {
                 graph.addVertex(m->state);
-                fresh.push_back(m);
+                fresh->push_back(m);
             }
+    }
     // Tree edges in path order: start tree parent -> child, goal tree child -> parent; and the junctions.
-    for (Motion *m : starts)
-        if (m->parent && index.at(m) >= firstFresh)
+    for (Motion *m : freshStarts)
+        if (m->parent)
             graph.addKnownEdge(index.at(m->parent), index.at(m));
-    for (Motion *m : goals)
-        if (m->parent && index.at(m) >= firstFresh)
+    for (Motion *m : freshGoals)
+        if (m->parent)
             graph.addKnownEdge(index.at(m), index.at(m->parent));
     for (; roadmap.bridgesAdded < bridges_.size(); ++roadmap.bridgesAdded)
         graph.addKnownEdge(index.at(bridges_[roadmap.bridgesAdded].first),
                            index.at(bridges_[roadmap.bridgesAdded].second));
 
     std::vector<Motion *> neighbours;
-    for (Motion *m : fresh)
-    {
-        if (ptc)
-            return false;
-        for (TreeData *tree : {&tStart_, &tGoal_})
+    for (const auto *fresh : {&freshStarts, &freshGoals})
+        for (Motion *m : *fresh)
         {
-            (*tree)->nearestK(m, graphNeighbors_ + 1, neighbours);
-            for (Motion *n : neighbours)
-                graph.addCandidatePair(index.at(m), index.at(n));
+            if (ptc)
+                return false;
+            for (TreeData *tree : {&tStart_, &tGoal_})
+            {
+                (*tree)->nearestK(m, graphNeighbors_ + 1, neighbours);
+                for (Motion *n : neighbours)
+                    graph.addCandidatePair(index.at(m), index.at(n));
+            }
         }
-    }
 
     auto rootOf = [](const Motion *m)
     {

@@ -11,7 +11,6 @@ namespace
 {
     constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
     constexpr double kInf = std::numeric_limits<double>::infinity();
-
 }  // namespace
 
 std::size_t bgonav::ExploredGraph::addVertex(const ob::State *state)
