@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <unordered_map>
 #include <utility>
 
@@ -27,35 +26,22 @@ bgonav::BGORRTConnect::BGORRTConnect(const ob::SpaceInformationPtr &si)
     settings_.declare(params_);
     params_.declareParam<std::string>(
         "attraction_target",
-        [this](const std::string &mode)
-        {
-            if (!trySetAttractionTarget(mode))
-                throw std::invalid_argument("attraction_target must be 'root' or 'nearest'");
-        },
+        throwingSetter<std::string>("attraction_target",
+                                    [this](const std::string &mode) { return trySetAttractionTarget(mode); }),
         [this] { return getAttractionTarget(); });
     params_["attraction_target"].setRangeSuggestion("root,nearest");
     params_.declareParam<unsigned int>(
         "graph_neighbors", [this](unsigned int k) { setGraphNeighbors(k); }, [this] { return getGraphNeighbors(); });
     params_["graph_neighbors"].setRangeSuggestion("0:1:64");
     params_.declareParam<double>(
-        "explore_factor",
-        [this](double factor)
-        {
-            if (!setExploreFactor(factor))
-                throw std::invalid_argument("explore_factor must be a finite value >= 1");
-        },
+        "explore_factor", throwingSetter<double>("explore_factor", [this](double f) { return setExploreFactor(f); }),
         [this] { return getExploreFactor(); });
     params_["explore_factor"].setRangeSuggestion("1.:.5:16.");
     params_.declareParam<bool>(
         "anytime", [this](bool anytime) { setAnytime(anytime); }, [this] { return getAnytime(); });
     params_["anytime"].setRangeSuggestion("0,1");
     params_.declareParam<double>(
-        "anytime_growth",
-        [this](double growth)
-        {
-            if (!setAnytimeGrowth(growth))
-                throw std::invalid_argument("anytime_growth must be a finite value > 1");
-        },
+        "anytime_growth", throwingSetter<double>("anytime_growth", [this](double g) { return setAnytimeGrowth(g); }),
         [this] { return getAnytimeGrowth(); });
     params_["anytime_growth"].setRangeSuggestion("1.05:.05:4.");
 }

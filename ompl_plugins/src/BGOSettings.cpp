@@ -1,24 +1,12 @@
 #include "bgonav/ompl_plugins/BGOSettings.h"
 
 #include <cmath>
-#include <stdexcept>
 
 #include <ompl/util/Console.h>
 
 namespace
 {
     constexpr double kPi = 3.14159265358979323846;
-
-    /** Binds a checked setter so that a refused value surfaces as a false return of ParamSet::setParam. */
-    template <typename T, typename Setter>
-    std::function<void(T)> throwingSetter(const std::string &name, Setter setter)
-    {
-        return [name, setter](T value)
-        {
-            if (!setter(value))
-                throw std::invalid_argument("value refused for parameter '" + name + "'");
-        };
-    }
 }  // namespace
 
 bool bgonav::BGOSettings::refuse(const char *name, double value, const char *expected) const

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <functional>
+#include <stdexcept>
 #include <string>
 
 #include <ompl/base/GenericParam.h>
@@ -8,6 +10,19 @@
 
 namespace bgonav
 {
+    /** \brief Binds a checked setter (false = refused, after its own OMPL_ERROR) for ParamSet::declareParam, so
+        that a refused value makes ParamSet::setParam return false: the bound setter throws
+        std::invalid_argument, which OMPL's SpecificParam::setValue catches and reports. */
+    template <typename T, typename Setter>
+    std::function<void(T)> throwingSetter(const std::string &name, Setter setter)
+    {
+        return [name, setter](T value)
+        {
+            if (!setter(value))
+                throw std::invalid_argument("value refused for parameter '" + name + "'");
+        };
+    }
+
     /** \brief The parameters BGO-RRT and BGO-RRT-Connect share, with their validation.
 
         Every setter returns false, logs OMPL_ERROR and keeps the old value for a refused value (NaN,
