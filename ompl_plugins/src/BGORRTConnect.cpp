@@ -481,6 +481,8 @@ struct bgonav::BGORRTConnect::ExploredRoadmap
     ExploredGraph graph;
     std::unordered_map<const Motion *, std::size_t> index;
     std::size_t bridgesAdded{0};
+    // Length, before post-processing, of the route the last search returned (infinite before the first).
+    double lastRouteLength{std::numeric_limits<double>::infinity()};
 };
 
 bool bgonav::BGORRTConnect::shortestExploredPath(ExploredRoadmap &roadmap, og::PathGeometric &path,
@@ -542,6 +544,13 @@ bool bgonav::BGORRTConnect::shortestExploredPath(ExploredRoadmap &roadmap, og::P
     OMPL_DEBUG("%s: explored graph %zu vertices, %zu edges, %zu checked (%zu invalid); %g -> %g",
                getName().c_str(), graph.vertexCount(), graph.edgeCount(), graph.checkedEdges(),
                graph.refutedEdges(), path.length(), shortest.length());
+    // The graph only grows, so its shortest route never lengthens; one no shorter than the route processed last
+    // is that route again (or one of equal length through collinear states), and processing it again would only
+    // reproduce that path.
+    const double processedLength = std::min(path.length(), roadmap.lastRouteLength);
+    if (!(shortest.length() < processedLength * (1. - 1e-9)))
+        return false;
+    roadmap.lastRouteLength = shortest.length();
     path = shortest;
     return true;
 }

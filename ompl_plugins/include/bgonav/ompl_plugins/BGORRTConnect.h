@@ -183,7 +183,11 @@ namespace bgonav
             both trees' states joined to their graphNeighbors_ nearest in each tree (ExploredGraph, lazily
             checked). States added to the trees since the last call on roadmap join it with their neighbours;
             edges it checked before are not checked again. Never longer; left unchanged (false) if ptc fires
-            (the roadmap is then incomplete and must not be searched again). */
+            (the roadmap is then incomplete and must not be searched again), and also (false) if the shortest
+            route is no shorter than path or than the route the previous call returned: that is the same route,
+            and post-processing, which is deterministic, would only make the same path again. On forest0
+            processing a path costs about 0.6 ms (corner tightening 0.4, smoothing 0.2) against 0.1-0.5 ms for a
+            search, and consecutive anytime stages often find the same route. */
         bool shortestExploredPath(ExploredRoadmap &roadmap, ompl::geometric::PathGeometric &path,
                                   const Motion *startMotion, const Motion *goalMotion,
                                   const ompl::base::PlannerTerminationCondition &ptc);
