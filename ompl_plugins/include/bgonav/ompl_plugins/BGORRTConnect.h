@@ -47,7 +47,7 @@ namespace bgonav
          shortest over both trees' states joined to their k nearest in each tree (ExploredGraph, lazily checked);
          with explore_factor = f the trees first keep growing to f times their size at the first connection.
          Measured in benchmarks/anytime_benchmark (docs/anytime.md): on AcrosstheCape k = 6, f = 4 (the
-         "large-map setting") reach 5 % of the optimum in most runs in 0.5-0.6 s; on small maps the first path
+         "large-map setting") reach 5 % of the optimum in most runs in 0.45-0.6 s; on small maps the first path
          is already within 5 % and the graph costs more than it gains, hence off by default.
        - `anytime` (off by default): one setting for maps of both kinds. The first connection's processed path is
          reported at once, as without it; then the trees grow on and the graph is searched each time they grow by
