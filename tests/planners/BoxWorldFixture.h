@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
@@ -324,6 +326,15 @@ namespace bgotest
                 count += data.getVertex(i).getTag() == 1 && data.getVertex(j).getTag() == 2 ? 1 : 0;
         }
         return count;
+    }
+
+    /** Ends an anytime solve once `costs` (filled by the intermediate-solution callback) holds `reports` entries;
+        the minute is a guard against a broken build only, never what ends a passing test. */
+    inline ob::PlannerTerminationCondition afterReports(const std::vector<double> &costs, std::size_t reports)
+    {
+        return ob::plannerOrTerminationCondition(
+            ob::PlannerTerminationCondition([&costs, reports] { return costs.size() >= reports; }),
+            ob::timedPlannerTerminationCondition(60.));
     }
 
     inline double dist(const P3 &a, const P3 &b)

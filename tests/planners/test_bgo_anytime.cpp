@@ -52,9 +52,7 @@ namespace
         /** Ends the solve once `reports` paths were reported (or, as a guard only, after a minute). */
         ob::PlannerStatus solveUntilReports(std::size_t reports)
         {
-            return planner->solve(ob::plannerOrTerminationCondition(
-                ob::PlannerTerminationCondition([this, reports] { return costs.size() >= reports; }),
-                ob::timedPlannerTerminationCondition(60.)));
+            return planner->solve(afterReports(costs, reports));
         }
 
         /** Connections between the trees in the planner data (start-tree vertex -> goal-tree vertex edges). */

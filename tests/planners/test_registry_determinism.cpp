@@ -16,7 +16,6 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -139,10 +138,7 @@ TEST(DeterminismChild, PlanWithSeedFromEnvironment)
         ASSERT_TRUE(planner->params().setParam("range", "2"));
         ASSERT_TRUE(planner->params().setParam("anytime", "1"));
         planner->setProblemDefinition(pdef);
-        ASSERT_EQ(planner->solve(ob::plannerOrTerminationCondition(
-                      ob::PlannerTerminationCondition([&costs] { return costs.size() >= 3; }),
-                      ob::timedPlannerTerminationCondition(60.))),
-                  ob::PlannerStatus::EXACT_SOLUTION);
+        ASSERT_EQ(planner->solve(afterReports(costs, 3)), ob::PlannerStatus::EXACT_SOLUTION);
         file << "anytime";
         for (double c : costs)
             file << ' ' << c;
