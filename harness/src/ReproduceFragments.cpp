@@ -43,6 +43,13 @@ namespace bgonav::reproduce
              "anytime_benchmark --validation --runs 15 --out " + dir + "/anytime_validation.md"},
             {"anytime_3d.md", "Anytime on the public 3D maps",
              "anytime_benchmark --3d --runs 15 --out " + dir + "/anytime_3d.md"},
+            // 15 runs leave a verdict to chance where the planners reach 5 % in about half of their runs (T2's
+            // RRTConnect reached it in 9 of 15 runs, and in 43 of 100); these two were "not ahead" at 15 runs.
+            {"anytime_100runs_t2.md", "Anytime, 100 runs: T2",
+             "anytime_benchmark --problem T2 --runs 100 --out " + dir + "/anytime_100runs_t2.md"},
+            {"anytime_100runs_ar0011sr.md", "Anytime, 100 runs: the held-out AR0011SR query (184,164)->(460,186)",
+             "anytime_benchmark --held-out --problem '(184,164)' --runs 100 --out " + dir +
+                 "/anytime_100runs_ar0011sr.md"},
         };
     }
 
