@@ -43,13 +43,32 @@ namespace bgonav::reproduce
              "anytime_benchmark --validation --runs 15 --out " + dir + "/anytime_validation.md"},
             {"anytime_3d.md", "Anytime on the public 3D maps",
              "anytime_benchmark --3d --runs 15 --out " + dir + "/anytime_3d.md"},
-            // 15 runs leave a verdict to chance where the planners reach 5 % in about half of their runs (T2's
-            // RRTConnect reached it in 9 of 15 runs, and in 43 of 100); these two were "not ahead" at 15 runs.
+            // 15 runs leave a verdict to chance where a planner reaches 5 % in about half of its runs (T2's
+            // RRTConnect: 9 of 15, and 43 of 100). Measured again with 100 runs: every query whose 15-run verdict,
+            // either way, rests on an OMPL planner within 5 % in 30-70 % of its runs, and den312d's first query,
+            // the smallest winning ratio of the rest (1.25; T3's 1.29 was not measured again).
             {"anytime_100runs_t2.md", "Anytime, 100 runs: T2",
              "anytime_benchmark --problem T2 --runs 100 --out " + dir + "/anytime_100runs_t2.md"},
+            {"anytime_100runs_den312d.md", "Anytime, 100 runs: den312d (53,3)->(62,78)",
+             "anytime_benchmark --problem '(53,3)' --runs 100 --out " + dir + "/anytime_100runs_den312d.md"},
+            {"anytime_100runs_arena2_1.md", "Anytime, 100 runs: the held-out arena2 query (258,203)->(6,97)",
+             "anytime_benchmark --held-out --problem '(258,203)' --runs 100 --out " + dir +
+                 "/anytime_100runs_arena2_1.md"},
+            {"anytime_100runs_arena2_2.md", "Anytime, 100 runs: the held-out arena2 query (268,190)->(1,112)",
+             "anytime_benchmark --held-out --problem '(268,190)' --runs 100 --out " + dir +
+                 "/anytime_100runs_arena2_2.md"},
             {"anytime_100runs_ar0011sr.md", "Anytime, 100 runs: the held-out AR0011SR query (184,164)->(460,186)",
              "anytime_benchmark --held-out --problem '(184,164)' --runs 100 --out " + dir +
                  "/anytime_100runs_ar0011sr.md"},
+            {"anytime_100runs_berlin.md", "Anytime, 100 runs: the Berlin_0_256 validation query (22,6)->(253,255)",
+             "anytime_benchmark --validation --problem '(22,6)->(253,255)' --runs 100 --out " + dir +
+                 "/anytime_100runs_berlin.md"},
+            {"anytime_100runs_forest0_1.md", "Anytime, 100 runs: the forest0 3D query (3.54,4.32,1.00)->(-3.72,-3.57,1.00)",
+             "anytime_benchmark --3d --problem '(3.54,4.32,1.00)' --runs 100 --out " + dir +
+                 "/anytime_100runs_forest0_1.md"},
+            {"anytime_100runs_forest0.md", "Anytime, 100 runs: the forest0 3D query (-4.42,-3.74,1.00)->(2.55,4.28,1.00)",
+             "anytime_benchmark --3d --problem '(-4.42,-3.74,1.00)' --runs 100 --out " + dir +
+                 "/anytime_100runs_forest0.md"},
         };
     }
 
