@@ -28,47 +28,44 @@ namespace bgonav::reproduce
     std::vector<Fragment> benchmarkFragments(const std::string &outDir)
     {
         const std::string dir = outDir.empty() ? "." : outDir;
+        // Each benchmark writes its file into the output folder; the command names that file there.
+        auto fragment = [&dir](const std::string &file, const std::string &title, const std::string &program)
+        { return Fragment{file, title, program + " --out " + dir + "/" + file}; };
         return {
-            {"public_maps.md", "Public maps (Moving AI): global planners against the optimal lengths",
-             "public_maps_benchmark --problems 100 --out " + dir + "/public_maps.md"},
-            {"voxel_maps.md", "Public 3D maps (Moving AI voxels, an OctoMap forest): global planners in 3D",
-             "voxel_maps_benchmark --problems 100 --out " + dir + "/voxel_maps.md"},
-            {"scaling.md", "Scaling: time and memory as the map and the number of obstacles grow",
-             "scaling_benchmark --out " + dir + "/scaling.md"},
-            {"anytime.md", "Anytime: time to a path near the best known length",
-             "anytime_benchmark --runs 15 --out " + dir + "/anytime.md"},
-            {"anytime_heldout.md", "Anytime on held-out problems: the large-map setting where it was not chosen",
-             "anytime_benchmark --held-out --runs 15 --out " + dir + "/anytime_heldout.md"},
-            {"anytime_validation.md", "Anytime on validation maps: no first-solution setting was chosen on them (anytime_growth was, on Berlin_0_256)",
-             "anytime_benchmark --validation --runs 15 --out " + dir + "/anytime_validation.md"},
-            {"anytime_3d.md", "Anytime on the public 3D maps",
-             "anytime_benchmark --3d --runs 15 --out " + dir + "/anytime_3d.md"},
+            fragment("public_maps.md", "Public maps (Moving AI): global planners against the optimal lengths",
+                     "public_maps_benchmark --problems 100"),
+            fragment("voxel_maps.md", "Public 3D maps (Moving AI voxels, an OctoMap forest): global planners in 3D",
+                     "voxel_maps_benchmark --problems 100"),
+            fragment("scaling.md", "Scaling: time and memory as the map and the number of obstacles grow",
+                     "scaling_benchmark"),
+            fragment("anytime.md", "Anytime: time to a path near the best known length",
+                     "anytime_benchmark --runs 15"),
+            fragment("anytime_heldout.md", "Anytime on held-out problems: the large-map setting where it was not chosen",
+                     "anytime_benchmark --held-out --runs 15"),
+            fragment("anytime_validation.md", "Anytime on validation maps: no first-solution setting was chosen on them (anytime_growth was, on Berlin_0_256)",
+                     "anytime_benchmark --validation --runs 15"),
+            fragment("anytime_3d.md", "Anytime on the public 3D maps",
+                     "anytime_benchmark --3d --runs 15"),
             // 15 runs leave a verdict to chance where a planner reaches 5 % in about half of its runs (T2's
             // RRTConnect: 9 of 15, and 43 of 100). Measured again with 100 runs: every query whose 15-run verdict,
             // either way, rests on an OMPL planner within 5 % in 30-70 % of its runs, and den312d's first query,
             // the smallest winning ratio of the rest (1.25; T3's 1.29 was not measured again).
-            {"anytime_100runs_t2.md", "Anytime, 100 runs: T2",
-             "anytime_benchmark --problem T2 --runs 100 --out " + dir + "/anytime_100runs_t2.md"},
-            {"anytime_100runs_den312d.md", "Anytime, 100 runs: den312d (53,3)->(62,78)",
-             "anytime_benchmark --problem '(53,3)' --runs 100 --out " + dir + "/anytime_100runs_den312d.md"},
-            {"anytime_100runs_arena2_1.md", "Anytime, 100 runs: the held-out arena2 query (258,203)->(6,97)",
-             "anytime_benchmark --held-out --problem '(258,203)' --runs 100 --out " + dir +
-                 "/anytime_100runs_arena2_1.md"},
-            {"anytime_100runs_arena2_2.md", "Anytime, 100 runs: the held-out arena2 query (268,190)->(1,112)",
-             "anytime_benchmark --held-out --problem '(268,190)' --runs 100 --out " + dir +
-                 "/anytime_100runs_arena2_2.md"},
-            {"anytime_100runs_ar0011sr.md", "Anytime, 100 runs: the held-out AR0011SR query (184,164)->(460,186)",
-             "anytime_benchmark --held-out --problem '(184,164)' --runs 100 --out " + dir +
-                 "/anytime_100runs_ar0011sr.md"},
-            {"anytime_100runs_berlin.md", "Anytime, 100 runs: the Berlin_0_256 validation query (22,6)->(253,255)",
-             "anytime_benchmark --validation --problem '(22,6)->(253,255)' --runs 100 --out " + dir +
-                 "/anytime_100runs_berlin.md"},
-            {"anytime_100runs_forest0_1.md", "Anytime, 100 runs: the forest0 3D query (3.54,4.32,1.00)->(-3.72,-3.57,1.00)",
-             "anytime_benchmark --3d --problem '(3.54,4.32,1.00)' --runs 100 --out " + dir +
-                 "/anytime_100runs_forest0_1.md"},
-            {"anytime_100runs_forest0.md", "Anytime, 100 runs: the forest0 3D query (-4.42,-3.74,1.00)->(2.55,4.28,1.00)",
-             "anytime_benchmark --3d --problem '(-4.42,-3.74,1.00)' --runs 100 --out " + dir +
-                 "/anytime_100runs_forest0.md"},
+            fragment("anytime_100runs_t2.md", "Anytime, 100 runs: T2",
+                     "anytime_benchmark --problem T2 --runs 100"),
+            fragment("anytime_100runs_den312d.md", "Anytime, 100 runs: den312d (53,3)->(62,78)",
+                     "anytime_benchmark --problem '(53,3)' --runs 100"),
+            fragment("anytime_100runs_arena2_1.md", "Anytime, 100 runs: the held-out arena2 query (258,203)->(6,97)",
+                     "anytime_benchmark --held-out --problem '(258,203)' --runs 100"),
+            fragment("anytime_100runs_arena2_2.md", "Anytime, 100 runs: the held-out arena2 query (268,190)->(1,112)",
+                     "anytime_benchmark --held-out --problem '(268,190)' --runs 100"),
+            fragment("anytime_100runs_ar0011sr.md", "Anytime, 100 runs: the held-out AR0011SR query (184,164)->(460,186)",
+                     "anytime_benchmark --held-out --problem '(184,164)' --runs 100"),
+            fragment("anytime_100runs_berlin.md", "Anytime, 100 runs: the Berlin_0_256 validation query (22,6)->(253,255)",
+                     "anytime_benchmark --validation --problem '(22,6)->(253,255)' --runs 100"),
+            fragment("anytime_100runs_forest0_1.md", "Anytime, 100 runs: the forest0 3D query (3.54,4.32,1.00)->(-3.72,-3.57,1.00)",
+                     "anytime_benchmark --3d --problem '(3.54,4.32,1.00)' --runs 100"),
+            fragment("anytime_100runs_forest0.md", "Anytime, 100 runs: the forest0 3D query (-4.42,-3.74,1.00)->(2.55,4.28,1.00)",
+                     "anytime_benchmark --3d --problem '(-4.42,-3.74,1.00)' --runs 100"),
         };
     }
 
