@@ -165,7 +165,13 @@ TEST(OctoMapFile, BadFilesNameTheFile)
     std::ostringstream whole;
     whole << in.rdbuf();
     const std::string truncated = dir.write("b.bt", whole.str().substr(0, 3000));
-    EXPECT_INPUT_ERROR(loadOctoMap(truncated), truncated, "data", "could not be read");
+    // liboctomap's own complaint (printed with fprintf) belongs in the error, not on the terminal.
+    testing::internal::CaptureStderr();
+    EXPECT_INPUT_ERROR(loadOctoMap(truncated), truncated, "data", "Tree size mismatch");
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+    testing::internal::CaptureStderr();
+    EXPECT_GT(loadOctoMap(sharedData(kForest)).occupiedCount(), 0u);
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
 }
 
 TEST(VoxelScenario, WarframeAndOctoMapScenariosAre3DWithTheMapsBoundsAndBoxes)

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <sstream>
 #include <string>
+
+#include <unistd.h>
 
 #include <octomap/OcTree.h>
 
@@ -20,17 +23,58 @@ namespace bgonav
         constexpr std::size_t kMaxVoxels = std::size_t(1) << 30;
         const char *const kBinaryHeader = "# Octomap OcTree binary file";
 
-        /** \brief Sends std::cerr into `sink` for its lifetime (also when the reader throws). */
-        class CerrCapture
+        /** \brief Sends the process's standard error (file descriptor 2) into a temporary file for its lifetime,
+            also when the reader throws; text() returns what was written. liboctomap reports both through std::cerr
+            and through fprintf(stderr, ...) ("Tree size mismatch" on a truncated file), so redirecting the C++
+            stream alone would let the C one through. If the redirection cannot be set up, nothing is captured and
+            standard error is left as it is. */
+        class StderrCapture
         {
         public:
-            explicit CerrCapture(std::ostream &sink) : saved_(std::cerr.rdbuf(sink.rdbuf())) {}
-            ~CerrCapture() { std::cerr.rdbuf(saved_); }
-            CerrCapture(const CerrCapture &) = delete;
-            CerrCapture &operator=(const CerrCapture &) = delete;
+            StderrCapture()
+            {
+                std::cerr.flush();
+                std::fflush(stderr);
+                file_ = std::tmpfile();
+                saved_ = file_ ? ::dup(STDERR_FILENO) : -1;
+                if (saved_ < 0 || ::dup2(::fileno(file_), STDERR_FILENO) < 0)
+                    restore();
+            }
+            ~StderrCapture() { restore(); }
+            StderrCapture(const StderrCapture &) = delete;
+            StderrCapture &operator=(const StderrCapture &) = delete;
+
+            /** \brief Ends the capture and returns the text written to standard error during it. */
+            std::string text()
+            {
+                restore();
+                return captured_;
+            }
 
         private:
-            std::streambuf *saved_;
+            void restore()
+            {
+                if (saved_ >= 0)
+                {
+                    std::cerr.flush();
+                    std::fflush(stderr);
+                    ::dup2(saved_, STDERR_FILENO);
+                    ::close(saved_);
+                    saved_ = -1;
+                    std::rewind(file_);
+                    char buffer[4096];
+                    std::size_t n = 0;
+                    while ((n = std::fread(buffer, 1, sizeof buffer, file_)) > 0)
+                        captured_.append(buffer, n);
+                }
+                if (file_)
+                    std::fclose(file_);
+                file_ = nullptr;
+            }
+
+            std::FILE *file_{nullptr};
+            int saved_{-1};
+            std::string captured_;
         };
     }  // namespace
 
@@ -50,18 +94,15 @@ namespace bgonav
                                  "', found '" + first.substr(0, 60) + "'");
         in.seekg(0);
         octomap::OcTree tree(0.1);
-        // liboctomap reports on std::cerr (even "Reading binary octree type OcTree" on success): keep it for
-        // the error message instead of printing it between the tool's own lines.
-        std::ostringstream said;
-        bool read = false;
-        {
-            const CerrCapture capture(said);
-            read = tree.readBinary(in);
-        }
+        // liboctomap reports on standard error (even "Reading binary octree type OcTree" on success): keep it
+        // for the error message instead of printing it between the tool's own lines.
+        StderrCapture capture;
+        const bool read = tree.readBinary(in);
+        const std::string said = capture.text();
         if (!read)
         {
             // Keep liboctomap's own complaints (its progress lines say nothing about the failure).
-            std::istringstream lines(said.str());
+            std::istringstream lines(said);
             std::string line, detail;
             while (std::getline(lines, line))
                 if (line.rfind("ERROR", 0) == 0 || line.rfind("WARNING", 0) == 0)
