@@ -48,10 +48,12 @@ namespace bgonav::reproduce
                      "anytime_benchmark --3d --runs 15"),
             // 15 runs leave a verdict to chance where a planner reaches 5 % in about half of its runs (T2's
             // RRTConnect: 9 of 15, and 43 of 100). Measured again with 100 runs: every query whose 15-run verdict,
-            // either way, rests on an OMPL planner within 5 % in 30-70 % of its runs, and den312d's first query,
-            // the smallest winning ratio of the rest (1.25; T3's 1.29 was not measured again).
+            // either way, rests on an OMPL planner within 5 % in 30-70 % of its runs, and the two smallest winning
+            // ratios of the rest (den312d's first query, 1.25, and T3, 1.29).
             fragment("anytime_100runs_t2.md", "Anytime, 100 runs: T2",
                      "anytime_benchmark --problem T2 --runs 100"),
+            fragment("anytime_100runs_t3.md", "Anytime, 100 runs: T3",
+                     "anytime_benchmark --problem T3 --runs 100"),
             fragment("anytime_100runs_den312d.md", "Anytime, 100 runs: den312d (53,3)->(62,78)",
                      "anytime_benchmark --problem '(53,3)' --runs 100"),
             fragment("anytime_100runs_arena2_1.md", "Anytime, 100 runs: the held-out arena2 query (258,203)->(6,97)",
