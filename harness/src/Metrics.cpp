@@ -25,6 +25,21 @@ namespace bgonav::harness
         return turn * 180.0 / M_PI;
     }
 
+    double polylineTurnDegrees(const std::vector<Eigen::Vector2d> &polyline, double initialHeading)
+    {
+        double turn = 0.0, heading = initialHeading;
+        for (std::size_t i = 1; i < polyline.size(); ++i)
+        {
+            const Eigen::Vector2d d = polyline[i] - polyline[i - 1];
+            if (d.squaredNorm() == 0.0)
+                continue;
+            const double next = std::atan2(d.y(), d.x());
+            turn += std::abs(std::remainder(next - heading, 2.0 * M_PI));
+            heading = next;
+        }
+        return turn * 180.0 / M_PI;
+    }
+
     double median(std::vector<double> values)
     {
         if (values.empty())

@@ -112,7 +112,7 @@ namespace bgonav::reproduce
             request.globalTimeLimit = options.timeLimit;
             harness::SimRunner runner(harness::loadSimScenario(file), request);
             std::vector<harness::RunResult> results, successes;
-            std::vector<double> lengths, simTimes, turns, compute, globalCompute;
+            std::vector<double> lengths, simTimes, turns, routeTurns, compute, globalCompute;
             int failures = 0, collisionRuns = 0, timeouts = 0, noPath = 0;
             for (int i = 0; i < runs; ++i)
             {
@@ -127,6 +127,7 @@ namespace bgonav::reproduce
                     lengths.push_back(r.pathLength);
                     simTimes.push_back(r.simTime);
                     turns.push_back(r.totalTurnDeg);
+                    routeTurns.push_back(r.routeTurnDeg);
                     globalCompute.push_back(r.globalComputeTime * 1000.0);
                     successes.push_back(std::move(r));
                 }
@@ -136,6 +137,7 @@ namespace bgonav::reproduce
             row.stats["length"] = statOf(lengths);
             row.stats["sim_time"] = statOf(simTimes);
             row.stats["turn"] = statOf(turns);
+            row.stats["route_turn"] = statOf(routeTurns);
             row.stats["compute_ms"] = statOf(compute);
             row.stats["global_compute_ms"] = statOf(globalCompute);
             row.counts["failures"] = failures;

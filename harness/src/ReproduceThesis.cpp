@@ -49,6 +49,12 @@ namespace bgonav::reproduce
         const char *fasterTimes =
             "Our times are a C++/OMPL implementation's compute times in milliseconds; the thesis's are seconds from "
             "a much slower implementation (NOTES 14), so only the ratios between algorithms are comparable.";
+        const char *routeTurn =
+            "The key-point route's own turning (successful runs) is the turn from the start heading into the route "
+            "the controller is given (the global path's key points, thesis 4.4) plus the turn at each of its "
+            "corners: what flying that route exactly, turning on the spot at every key point, would take. The map "
+            "and the global planner set it; the flown turning above it is the controller's (overshoot at corners, "
+            "and in T6 the dodges), below it the corners the controller rounds off.";
         const char *simTime =
             "The thesis's \"planning time\" of the closed-loop runs (e.g. 172.7 s) can only be the simulated time to "
             "reach the goal (NOTES 12); we report it as *flight time* and, separately, the real compute time "
@@ -131,17 +137,19 @@ namespace bgonav::reproduce
                       col("compute_ms", "compute time (all runs)", "", "ms", false, false, 1),
                       col("length", "path length", "m", "m", false, true, 1),
                       col("turn", "total turning angle", "deg", "deg", false, true, 1),
+                      col("route_turn", "key-point route's own turning", "", "deg", false, false, 1),
                       col("failures", "failures", "", "", true, false, 0)};
-        t5.rows = {row("BGO-RRT-Connect + DWA", "bgo-rrt-connect", "dwa", {187.2, none, 142.5, 426.5, none}),
-                   row("APF-RRT + APF (ref. [57])", "apf-rrt", "apf", {174.3, none, 132.9, 497.2, none}),
-                   row("A* + DWA (ref. [58])", "astar", "dwa", {186.1, none, 124.7, 161.5, none}),
-                   row("BGO-RRT-Connect + EA-DWA", "bgo-rrt-connect", "ea-dwa", {172.7, none, 128.4, 103.6, none})};
+        t5.rows = {row("BGO-RRT-Connect + DWA", "bgo-rrt-connect", "dwa", {187.2, none, 142.5, 426.5, none, none}),
+                   row("APF-RRT + APF (ref. [57])", "apf-rrt", "apf", {174.3, none, 132.9, 497.2, none, none}),
+                   row("A* + DWA (ref. [58])", "astar", "dwa", {186.1, none, 124.7, 161.5, none, none}),
+                   row("BGO-RRT-Connect + EA-DWA", "bgo-rrt-connect", "ea-dwa", {172.7, none, 128.4, 103.6, none, none})};
         t5.proposed = 3;
         t5.figure = "t5_fusion_static.svg";
         t5.notes = {reconstructed, simTime,
                     "References [57] and [58] are not available to us: [57] is rebuilt as APF-RRT (RRT steered by "
                     "the thesis's potential field) flown by the APF controller, [58] as lattice A* flown by DWA. "
-                    "The thesis prints no failures for this table; ours are an extra column."};
+                    "The thesis prints no failures for this table; ours are an extra column.",
+                    routeTurn};
         tables.push_back(t5);
 
         Table t6 = t5;
@@ -149,14 +157,15 @@ namespace bgonav::reproduce
         t6.title = "Fusion, T5 + two 5 x 5 m obstacles at 2 m/s, (0,0) -> (50,90)";
         t6.mapFile = "t6_fusion_dynamic.yaml";
         t6.columns.back().hasThesis = true;
-        t6.rows = {row("BGO-RRT-Connect + DWA", "bgo-rrt-connect", "dwa", {196.5, none, 168.3, 483.4, 3}),
-                   row("APF-RRT + APF (ref. [57])", "apf-rrt", "apf", {185.7, none, 147.7, 455.2, 0}),
-                   row("A* + DWA (ref. [58])", "astar", "dwa", {194.5, none, 143.5, 257.0, 1}),
-                   row("BGO-RRT-Connect + EA-DWA", "bgo-rrt-connect", "ea-dwa", {178.1, none, 140.7, 253.0, 0})};
+        t6.rows = {row("BGO-RRT-Connect + DWA", "bgo-rrt-connect", "dwa", {196.5, none, 168.3, 483.4, none, 3}),
+                   row("APF-RRT + APF (ref. [57])", "apf-rrt", "apf", {185.7, none, 147.7, 455.2, none, 0}),
+                   row("A* + DWA (ref. [58])", "astar", "dwa", {194.5, none, 143.5, 257.0, none, 1}),
+                   row("BGO-RRT-Connect + EA-DWA", "bgo-rrt-connect", "ea-dwa", {178.1, none, 140.7, 253.0, none, 0})};
         t6.figure = "t6_fusion_dynamic.svg";
         t6.notes = {reconstructed, simTime,
                     "The thesis ran 10 runs; we run more, each with the movers' phases drawn from the run's seed. "
-                    "[57] and [58] are rebuilt as in T5."};
+                    "[57] and [58] are rebuilt as in T5.",
+                    routeTurn};
         tables.push_back(t6);
         return tables;
     }

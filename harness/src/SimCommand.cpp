@@ -79,6 +79,7 @@ namespace
                 {"step_time_ms", {{"median", r.stepMedianMs}, {"max", r.stepMaxMs}}},
                 {"path_length_m", r.pathLength},
                 {"total_turn_deg", r.totalTurnDeg},
+                {"route_turn_deg", r.routeTurnDeg},
                 {"min_clearance_m", finiteOrNull(r.minClearance())},
                 {"min_static_clearance_m", finiteOrNull(r.minStaticClearance)},
                 {"min_dynamic_clearance_m", finiteOrNull(r.minDynamicClearance)},

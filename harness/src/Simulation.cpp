@@ -210,6 +210,9 @@ namespace bgonav::harness
         result.simTime = t;
         result.pathLength = pathLength(result.trajectory);
         result.totalTurnDeg = totalTurnDegrees(result.trajectory);
+        std::vector<Eigen::Vector2d> route{start};
+        route.insert(route.end(), keyPoints.begin(), keyPoints.end());
+        result.routeTurnDeg = polylineTurnDegrees(route, scenario_.startHeading());
         result.stepMedianMs = median(stepMs);
         result.stepMaxMs = stepMs.empty() ? 0.0 : *std::max_element(stepMs.begin(), stepMs.end());
         return result;

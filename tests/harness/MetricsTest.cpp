@@ -33,6 +33,21 @@ TEST(Metrics, TurnAcrossTheWrapCountsTheRealTurn)
     EXPECT_NEAR(pathLength(circle), 100 * 2 * std::sin(M_PI / 100), 1e-9);
 }
 
+TEST(Metrics, PolylineTurnCountsTheTurnIntoThePathAndEveryCorner)
+{
+    // East 3 m, then north 4 m, then back west: 90 + 90 at the corners.
+    const std::vector<Eigen::Vector2d> u{{0, 0}, {3, 0}, {3, 4}, {0, 4}};
+    EXPECT_NEAR(polylineTurnDegrees(u, 0.0), 180.0, 1e-9);
+    // Starting toward (3, 4) adds the 53.13 deg turn into the first segment.
+    EXPECT_NEAR(polylineTurnDegrees(u, std::atan2(4.0, 3.0)), 180.0 + std::atan2(4.0, 3.0) * 180.0 / M_PI, 1e-9);
+    // A repeated vertex is no corner; a straight path turns nothing; a heading past the wrap counts the real turn.
+    EXPECT_NEAR(polylineTurnDegrees({{0, 0}, {1, 0}, {1, 0}, {2, 0}}, 0.0), 0.0, 1e-12);
+    EXPECT_NEAR(polylineTurnDegrees({{0, 0}, {-1, 0.01}, {-2, -0.01}}, M_PI),
+                (2.0 * std::atan(0.01) + std::atan(0.02)) * 180.0 / M_PI, 1e-9);
+    EXPECT_EQ(polylineTurnDegrees({}, 1.0), 0.0);
+    EXPECT_EQ(polylineTurnDegrees({{1, 1}}, 1.0), 0.0);
+}
+
 TEST(Metrics, MedianAndSummary)
 {
     EXPECT_DOUBLE_EQ(median({3, 1, 2}), 2.0);

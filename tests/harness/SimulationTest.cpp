@@ -116,6 +116,8 @@ TEST(Simulation, OpenScenarioReachesTheGoalWithoutContactCheckedStepByStep)
         const auto &last = r.trajectory.back();
         EXPECT_LE(std::hypot(last.x - 9.0, last.y - 9.0), 0.3 + 1e-9);
         EXPECT_NEAR(r.simTime, last.t, 1e-9);
+        // Without a global planner the route is the straight line to the goal, which the start heading faces.
+        EXPECT_NEAR(r.routeTurnDeg, 0.0, 1e-9);
 
         const Simulation sim(runner.scenario(), runner.world());
         const std::vector<MovingObstacle> movers = sim.moversForSeed(3);

@@ -267,6 +267,8 @@ TEST_F(QuickReproduce, PrintsTheThesisNumbersAndRatiosBesideOurs)
     EXPECT_NE(section(md, "T4").find("-28.4%"), std::string::npos);
     EXPECT_NE(section(md, "T5").find("172.7"), std::string::npos);
     EXPECT_NE(section(md, "T6").find("-9.4%"), std::string::npos);
+    for (const char *id : {"T5", "T6"})
+        EXPECT_NE(section(md, id).find("| key-point route's own turning: ours (deg) |"), std::string::npos) << id;
 }
 
 TEST_F(QuickReproduce, JsonAgreesWithTheRunCounts)
@@ -289,6 +291,16 @@ TEST_F(QuickReproduce, JsonAgreesWithTheRunCounts)
             // Statistics are over the successful runs: successes + failures = runs.
             EXPECT_EQ(int(row["stats"]["length"]["n"]) + failures, 3) << id << " " << row["algorithm"];
             EXPECT_FALSE(row["thesis"].empty()) << id;
+            if (id == "T5" || id == "T6")
+            {
+                // The key-point route's own turning, over the same successful runs; the straight line from start
+                // to goal is blocked on this map, so every route turns.
+                EXPECT_EQ(row["stats"]["route_turn"]["n"], row["stats"]["length"]["n"]) << id;
+                if (int(row["stats"]["length"]["n"]) > 0)
+                {
+                    EXPECT_GT(double(row["stats"]["route_turn"]["mean"]), 10.0) << id << " " << row["algorithm"];
+                }
+            }
         }
     }
 }

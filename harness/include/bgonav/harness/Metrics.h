@@ -24,6 +24,11 @@ namespace bgonav::harness
     /** \brief Total turning angle (NOTES 12): sum of |delta heading| between successive samples, degrees;
         each delta is wrapped to (-180, 180] so that a heading stored wrapped still counts the real turn. */
     double totalTurnDegrees(const std::vector<TrajectorySample> &trajectory);
+    /** \brief Turning that following `polyline` exactly takes, starting at `initialHeading`: the turn into its
+        first segment plus the turn at every corner (each wrapped to (-180, 180], zero-length segments skipped),
+        degrees. A vehicle that turned on the spot at each vertex would turn this much; what a flight turns beyond
+        it is the controller's (overshoot at corners, dodges). */
+    double polylineTurnDegrees(const std::vector<Eigen::Vector2d> &polyline, double initialHeading);
     double median(std::vector<double> values);
 
     /** \brief Everything measured in one simulated run. */
@@ -43,6 +48,9 @@ namespace bgonav::harness
         double stepMaxMs{0.0};
         double pathLength{0.0};
         double totalTurnDeg{0.0};
+        /// polylineTurnDegrees() of the route the controller is given (start, then the key points) from the start
+        /// heading: the turning the map and the global planner demand
+        double routeTurnDeg{0.0};
         double minStaticClearance{0.0};   ///< m, UAV disc surface to static box surface, over the steps
         double minDynamicClearance{0.0};  ///< m, to moving boxes; +inf without movers
         int stops{0};     ///< steps on which the controller stopped (extreme danger zone)
