@@ -189,6 +189,7 @@ namespace
     {
         int runs{0}, solved{0}, invalid{0}, reached{0};
         double reachedMedian{kInf}, missesInfMedian{kInf}, firstTime{kInf}, firstRatio{kInf}, finalRatio{kInf};
+        std::vector<double> timesToWithin;  ///< every run's time to 5 %, misses as ∞
     };
 
     Summary summarize(const std::vector<Run> &runs, double best)
@@ -200,6 +201,7 @@ namespace
         {
             const double t = timeToWithin(run, kWithin * best);
             all.push_back(t);
+            s.timesToWithin.push_back(t);
             if (std::isfinite(t))
                 reached.push_back(t);
             if (!run.solved)
@@ -233,6 +235,40 @@ namespace
     }
 
     /** planner / BGO: > 1 means BGO-RRT-Connect is faster. */
+    bool isBgo(const Config &config) { return config.planner == "bgo-rrt-connect"; }
+
+    std::string ratioText(double r)
+    {
+        return std::isnan(r) ? "n/a" : std::isinf(r) ? "∞" : fmt("%.2f", r);
+    }
+
+    /** How sure the verdict is against the OMPL row with the smallest ratio (misses = ∞): the percentile
+        bootstrap interval of that ratio. Ratios > 1 mean BGO-RRT-Connect's row is faster. */
+    std::string closestRival(const std::vector<Config> &configs, const std::vector<Summary> &summaries,
+                             std::size_t bgoRow, std::uint32_t seed)
+    {
+        constexpr int kResamples = 2000;
+        const Summary &own = summaries[bgoRow];
+        std::size_t rival = configs.size();
+        double smallest = kInf;
+        for (std::size_t c = 0; c < configs.size(); ++c)
+        {
+            const double r = bgonav::benchmark::medianRatio(summaries[c].missesInfMedian, own.missesInfMedian);
+            if (!isBgo(configs[c]) && (rival == configs.size() || r < smallest))
+                rival = c, smallest = r;
+        }
+        if (rival == configs.size())
+            return "";
+        const bgonav::benchmark::Interval interval = bgonav::benchmark::bootstrapMedianRatio(
+            summaries[rival].timesToWithin, own.timesToWithin, kResamples, 0.95, seed);
+        const std::string order = interval.lo > 1.   ? "ahead, resolved by these runs"
+                                  : interval.hi < 1. ? "behind, resolved by these runs"
+                                                     : "the order is not resolved by these runs (the interval holds 1)";
+        return "; closest OMPL row at misses = ∞: " + configs[rival].label + ", ratio " + ratioText(smallest) +
+               ", 95 % bootstrap interval " + ratioText(interval.lo) + "–" + ratioText(interval.hi) + " (" +
+               std::to_string(kResamples) + " resamples of each row's runs): " + order;
+    }
+
     std::string ratio(double planner, double bgo)
     {
         if (std::isnan(planner) || std::isnan(bgo) || (std::isinf(planner) && std::isinf(bgo)))
@@ -271,8 +307,6 @@ namespace
         configs.push_back({"BIT* (OMPL defaults)", "bit-star", {}, Kind::Anytime, false});
         return configs;
     }
-
-    bool isBgo(const Config &config) { return config.planner == "bgo-rrt-connect"; }
 
     int usage(const std::string &error)
     {
@@ -496,7 +530,8 @@ int main(int argc, char **argv)
                     << ": misses = ∞: " << (aheadInf ? "**ahead of every OMPL planner**" : "not ahead")
                     << (behind.empty() ? "" : " (not ahead of: " + behind + ")")
                     << "; reaching runs only: " << (aheadReaching ? "ahead" : "not ahead") << "; within 5 % in "
-                    << own.reached << "/" << own.runs << " runs.\n";
+                    << own.reached << "/" << own.runs << " runs" << closestRival(configs, summaries, b, seed)
+                    << ".\n";
             verdicts.push_back(verdict.str());
         }
         std::cout << md.str().substr(md.str().rfind("\n### ")) << std::flush;
