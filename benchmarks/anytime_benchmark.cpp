@@ -196,11 +196,10 @@ namespace
     {
         Summary s;
         s.runs = int(runs.size());
-        std::vector<double> reached, all, firstTimes, firstRatios, finalRatios;
+        std::vector<double> reached, firstTimes, firstRatios, finalRatios;
         for (const Run &run : runs)
         {
             const double t = timeToWithin(run, kWithin * best);
-            all.push_back(t);
             s.timesToWithin.push_back(t);
             if (std::isfinite(t))
                 reached.push_back(t);
@@ -216,7 +215,7 @@ namespace
         }
         s.reached = int(reached.size());
         s.reachedMedian = median(reached);
-        s.missesInfMedian = median(all);
+        s.missesInfMedian = median(s.timesToWithin);
         s.firstTime = median(firstTimes);
         s.firstRatio = median(firstRatios);
         s.finalRatio = median(finalRatios);
@@ -234,7 +233,6 @@ namespace
         return buffer;
     }
 
-    /** planner / BGO: > 1 means BGO-RRT-Connect is faster. */
     bool isBgo(const Config &config) { return config.planner == "bgo-rrt-connect"; }
 
     std::string ratioText(double r)
@@ -269,6 +267,7 @@ namespace
                std::to_string(kResamples) + " resamples of each row's runs): " + order;
     }
 
+    /** planner / BGO: > 1 means BGO-RRT-Connect is faster. */
     std::string ratio(double planner, double bgo)
     {
         if (std::isnan(planner) || std::isnan(bgo) || (std::isinf(planner) && std::isinf(bgo)))
