@@ -8,6 +8,7 @@
 #include <ompl/tools/config/SelfConfig.h>
 
 #include "bgonav/ompl_plugins/PathPostProcessing.h"
+#include "bgonav/ompl_plugins/TreeNearestNeighbors.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -37,7 +38,7 @@ void bgonav::BGORRT::setup()
     ompl::tools::SelfConfig sc(si_, getName());
     sc.configurePlannerRange(settings_.rangeRef());
     if (!nn_)
-        nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion *>(this));
+        nn_.reset(allocTreeNearestNeighbors<Motion>(this));
     nn_->setDistanceFunction([this](const Motion *a, const Motion *b) { return distanceFunction(a, b); });
     if (PositionAccess::supports(*si_->getStateSpace()))
         position_ = std::make_unique<PositionAccess>(*si_->getStateSpace());

@@ -12,6 +12,7 @@
 
 #include "bgonav/ompl_plugins/ExploredGraph.h"
 #include "bgonav/ompl_plugins/PathPostProcessing.h"
+#include "bgonav/ompl_plugins/TreeNearestNeighbors.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
 
 namespace ob = ompl::base;
@@ -98,9 +99,9 @@ void bgonav::BGORRTConnect::setup()
     sc.configurePlannerRange(settings_.rangeRef());
     auto distance = [this](const Motion *a, const Motion *b) { return distanceFunction(a, b); };
     if (!tStart_)
-        tStart_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion *>(this));
+        tStart_.reset(allocTreeNearestNeighbors<Motion>(this));
     if (!tGoal_)
-        tGoal_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion *>(this));
+        tGoal_.reset(allocTreeNearestNeighbors<Motion>(this));
     tStart_->setDistanceFunction(distance);
     tGoal_->setDistanceFunction(distance);
     if (PositionAccess::supports(*si_->getStateSpace()))

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <functional>
+#include <iostream>  // before OMPL 1.5.2's GNAT header, which uses std::cout without it
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -10,11 +11,14 @@
 #include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/goals/GoalStates.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "BoxWorldFixture.h"
 #include "bgonav/ompl_plugins/BGORRT.h"
 #include "bgonav/ompl_plugins/BGORRTConnect.h"
+#include "bgonav/ompl_plugins/EuclideanNearestNeighbors.h"
 
 using namespace bgotest;
 
@@ -130,6 +134,70 @@ TEST_P(EveryPlanner, RangeSetByStringChangesTreeEdgeLengths)
         EXPECT_LE(longest, mu + 1e-9) << range;
         EXPECT_GT(longest, 0.9 * mu) << range;
     }
+}
+
+namespace
+{
+    /** The processed path and the number of tree states of one seeded solve, the trees in OMPL's GNAT or in the
+        default structure (EuclideanNearestNeighbors on this RealVectorStateSpace). */
+    std::pair<std::vector<P3>, unsigned int> seededSolve(Algo algo, std::uint_fast32_t seed, bool gnat,
+                                                         const std::vector<std::pair<const char *, const char *>> &params)
+    {
+        ompl::RNG::setSeed(seed);  // restarts OMPL's seed sequence: both runs draw the same seeds in the same order
+        Problem p = referenceProblem(SpaceKind::R2);
+        ob::PlannerPtr planner = makePlanner(algo, p.si);
+        if (gnat && algo == Algo::BGORRT)
+            planner->as<bgonav::BGORRT>()->setNearestNeighbors<ompl::NearestNeighborsGNATNoThreadSafety>();
+        else if (gnat)
+            planner->as<bgonav::BGORRTConnect>()->setNearestNeighbors<ompl::NearestNeighborsGNATNoThreadSafety>();
+        for (const auto &[key, value] : params)
+        {
+            EXPECT_TRUE(planner->params().setParam(key, value)) << key;
+        }
+        planner->setProblemDefinition(p.pdef);
+        EXPECT_EQ(planner->solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+        og::PathGeometric path = solutionOf(p.pdef);
+        std::vector<P3> states;
+        for (const ob::State *s : path.getStates())
+            states.push_back(positionOf(SpaceKind::R2, s));
+        EXPECT_TRUE(p.world->pathFree(path));
+        ob::PlannerData data(p.si);
+        planner->getPlannerData(data);
+        return {states, data.numVertices()};
+    }
+}  // namespace
+
+TEST_P(EveryPlanner, DefaultTreeStructureGrowsTheSameTreesAsOmplsGnatSeedForSeed)
+{
+    using Params = std::vector<std::pair<const char *, const char *>>;
+    std::vector<Params> settings{{{"range", "2"}}};
+    if (GetParam() == Algo::BGORRTConnect)
+        // nearestK for the explored graph, and trees past the hand-over to the GNAT
+        settings.push_back({{"range", "2"}, {"graph_neighbors", "6"}, {"explore_factor", "12"}});
+    for (const Params &params : settings)
+        for (const std::uint_fast32_t seed : {3u, 11u})
+        {
+            const auto [gnatPath, gnatStates] = seededSolve(GetParam(), seed, true, params);
+            const auto [ownPath, ownStates] = seededSolve(GetParam(), seed, false, params);
+            EXPECT_EQ(ownStates, gnatStates) << "seed " << seed << ", " << params.size() << " parameters";
+            ASSERT_EQ(ownPath.size(), gnatPath.size()) << "seed " << seed;
+            for (std::size_t i = 0; i < ownPath.size(); ++i)
+            {
+                EXPECT_EQ(ownPath[i].x, gnatPath[i].x) << "seed " << seed << ", state " << i;
+                EXPECT_EQ(ownPath[i].y, gnatPath[i].y) << "seed " << seed << ", state " << i;
+            }
+            if (params.size() > 1)
+            {
+                EXPECT_GT(ownStates, 2 * bgonav::EuclideanNearestNeighbors<int>::kDefaultGnatThreshold);
+            }
+        }
+    // Another seed grows other trees, so the comparison can fail.
+    const auto [three, threeStates] = seededSolve(GetParam(), 3, false, settings.front());
+    const auto [four, fourStates] = seededSolve(GetParam(), 4, false, settings.front());
+    bool differ = three.size() != four.size() || threeStates != fourStates;
+    for (std::size_t i = 0; !differ && i < three.size(); ++i)
+        differ = three[i].x != four[i].x || three[i].y != four[i].y;
+    EXPECT_TRUE(differ);
 }
 
 TEST_P(EveryPlanner, PruneFalseByStringKeepsTheRawTreeBranch)

@@ -44,6 +44,8 @@ namespace bgonav
          samples keep the climb and turn limits (checked per chord) but are exempt from the minimum segment length.
        - The termination condition is polled in every loop, pruning and smoothing included; when it fires during
          post-processing the best valid path so far is returned.
+       - The tree: an EuclideanNearestNeighbors on a plain RealVectorStateSpace, OMPL's default structure
+         elsewhere (as BGORRTConnect; setNearestNeighbors() chooses another).
 
        @par External documentation
        The bgo-nav thesis, "BGO-RRT and BGO-RRT-Connect", sections 3.2–3.3 (shared/thesis).
@@ -86,6 +88,19 @@ namespace bgonav
 
         /** \brief Number of failed extensions since the last clear() (for measurements). */
         unsigned long failedExtensions() const { return failedExtensions_; }
+
+        /** \brief Keep the tree in NN, an OMPL nearest-neighbour structure (ompl::NearestNeighborsGNAT, ...),
+            instead of the default (allocTreeNearestNeighbors: EuclideanNearestNeighbors on a RealVectorStateSpace).
+            Clears the planner, as RRT's does. */
+        template <template <typename T> class NN>
+        void setNearestNeighbors()
+        {
+            if (nn_ && nn_->size() != 0)
+                OMPL_WARN("Calling setNearestNeighbors will clear all states.");
+            clear();
+            nn_ = std::make_shared<NN<Motion *>>();
+            setup();
+        }
 
     protected:
         class Motion

@@ -57,6 +57,12 @@ namespace bgonav
          searches: new states join it with their neighbours, checked edges are not checked again.
        - Goals: any GoalSampleableRegion (GoalState, GoalStates, GoalLazySamples); other goals give
          UNRECOGNIZED_GOAL_TYPE, as RRTConnect does.
+       - Trees: on a plain RealVectorStateSpace each tree is an EuclideanNearestNeighbors (a contiguous scan while
+         small, a GNAT past 512 states), elsewhere OMPL's default structure; setNearestNeighbors() chooses another.
+         Both are exact and draw OMPL's seeds alike, so a seed grows the same trees either way. Median first path
+         against the GNAT's (anytime_benchmark, 100-200 runs each, alternated): T3 (range 2) 0.46-0.48 ms against
+         0.97-1.02, T1 0.10-0.16 against 0.14-0.21, AR0011SR's held-out query (78 states in the median) 0.60
+         against 0.68, den312d 0.26 against 0.28.
 
        @par External documentation
        J. Kuffner and S.M. LaValle, RRT-connect: An efficient approach to single-query path planning, ICRA 2000,
@@ -132,6 +138,20 @@ namespace bgonav
         /** \brief graph_neighbors that setup() uses for anytime mode when none is set (the large-map setting's k). */
         static constexpr unsigned int kAnytimeGraphNeighbors = 6;
         unsigned long failedExtensions() const { return failedExtensions_; }
+
+        /** \brief Keep both trees in NN, an OMPL nearest-neighbour structure (ompl::NearestNeighborsGNAT, ...),
+            instead of the default (allocTreeNearestNeighbors: EuclideanNearestNeighbors on a RealVectorStateSpace).
+            Clears the planner, as RRTConnect's does. */
+        template <template <typename T> class NN>
+        void setNearestNeighbors()
+        {
+            if ((tStart_ && tStart_->size() != 0) || (tGoal_ && tGoal_->size() != 0))
+                OMPL_WARN("Calling setNearestNeighbors will clear all states.");
+            clear();
+            tStart_ = std::make_shared<NN<Motion *>>();
+            tGoal_ = std::make_shared<NN<Motion *>>();
+            setup();
+        }
 
     protected:
         class Motion
