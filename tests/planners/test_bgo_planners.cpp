@@ -1,6 +1,7 @@
 // Behaviour of BGORRT and BGORRTConnect: every returned path is audited with the analytic box test of
 // BoxWorldFixture.h (independent of the planners and of bgonav's validity code).
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>  // before OMPL 1.5.2's GNAT header, which uses std::cout without it
@@ -170,6 +171,11 @@ namespace
 TEST_P(EveryPlanner, DefaultTreeStructureGrowsTheSameTreesAsOmplsGnatSeedForSeed)
 {
     using Params = std::vector<std::pair<const char *, const char *>>;
+    auto samePositions = [](const std::vector<P3> &a, const std::vector<P3> &b)
+    {
+        return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                          [](const P3 &u, const P3 &v) { return u.x == v.x && u.y == v.y; });
+    };
     std::vector<Params> settings{{{"range", "2"}}};
     if (GetParam() == Algo::BGORRTConnect)
         // nearestK for the explored graph, and trees past the hand-over to the GNAT
@@ -180,12 +186,8 @@ TEST_P(EveryPlanner, DefaultTreeStructureGrowsTheSameTreesAsOmplsGnatSeedForSeed
             const auto [gnatPath, gnatStates] = seededSolve(GetParam(), seed, true, params);
             const auto [ownPath, ownStates] = seededSolve(GetParam(), seed, false, params);
             EXPECT_EQ(ownStates, gnatStates) << "seed " << seed << ", " << params.size() << " parameters";
-            ASSERT_EQ(ownPath.size(), gnatPath.size()) << "seed " << seed;
-            for (std::size_t i = 0; i < ownPath.size(); ++i)
-            {
-                EXPECT_EQ(ownPath[i].x, gnatPath[i].x) << "seed " << seed << ", state " << i;
-                EXPECT_EQ(ownPath[i].y, gnatPath[i].y) << "seed " << seed << ", state " << i;
-            }
+            EXPECT_EQ(ownPath.size(), gnatPath.size()) << "seed " << seed;
+            EXPECT_TRUE(samePositions(ownPath, gnatPath)) << "seed " << seed << ", " << params.size() << " parameters";
             if (params.size() > 1)
             {
                 EXPECT_GT(ownStates, 2 * bgonav::EuclideanNearestNeighbors<int>::kDefaultGnatThreshold);
@@ -194,10 +196,7 @@ TEST_P(EveryPlanner, DefaultTreeStructureGrowsTheSameTreesAsOmplsGnatSeedForSeed
     // Another seed grows other trees, so the comparison can fail.
     const auto [three, threeStates] = seededSolve(GetParam(), 3, false, settings.front());
     const auto [four, fourStates] = seededSolve(GetParam(), 4, false, settings.front());
-    bool differ = three.size() != four.size() || threeStates != fourStates;
-    for (std::size_t i = 0; !differ && i < three.size(); ++i)
-        differ = three[i].x != four[i].x || three[i].y != four[i].y;
-    EXPECT_TRUE(differ);
+    EXPECT_FALSE(threeStates == fourStates && samePositions(three, four));
 }
 
 TEST_P(EveryPlanner, PruneFalseByStringKeepsTheRawTreeBranch)
