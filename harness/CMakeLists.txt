@@ -1,12 +1,29 @@
-# bgonav::harness — wires planners and controllers: simulation, sensor model, metrics, JSON/SVG output,
-# and the `bgonav` command-line tool.
-bgonav_add_library(harness PUBLIC_DEPS bgonav::ompl_plugins bgonav::dwa nlohmann_json::nlohmann_json PRIVATE_DEPS yaml-cpp CLI11::CLI11)
+# bgonav::harness: everything above the planners and the controller, in five layers, each its own folder
+# and target (a layer links only the ones before it):
+#   sim/          bgonav::sim          the closed-loop simulation: stepping, moving obstacles, sensor and camera,
+#                                      swept collisions, metrics, the scenario's `sim` sections
+#   runners/      bgonav::runners      planning runs, simulation runs and benchmark experiments on a scenario
+#   output/       bgonav::output       what the tool and the experiments write: JSON results, SVG pictures,
+#                                      the build's `git describe`
+#   experiments/  bgonav::experiments  the thesis experiments T1-T6 that `bgonav reproduce` runs and reports
+#   cli/          bgonav::commands     the subcommands of the `bgonav` tool, and the tool itself
+# Each folder keeps its headers under include/bgonav/harness/, so a header is included as
+# "bgonav/harness/X.h" whichever layer holds it. bgonav::harness links all five.
+add_subdirectory(sim)
+add_subdirectory(runners)
+add_subdirectory(output)
+add_subdirectory(experiments)
+add_subdirectory(cli)
 
-if(NOT TARGET bgonav::harness OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tools/bgonav_main.cpp)
-  return()
-endif()
-add_executable(bgonav_cli tools/bgonav_main.cpp)
-set_target_properties(bgonav_cli PROPERTIES OUTPUT_NAME bgonav RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(bgonav_cli PRIVATE bgonav::harness yaml-cpp nlohmann_json::nlohmann_json CLI11::CLI11)
-target_compile_options(bgonav_cli PRIVATE ${BGONAV_WARNINGS})
-install(TARGETS bgonav_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(harness_layers bgonav::sim bgonav::runners bgonav::output bgonav::experiments bgonav::commands)
+foreach(layer ${harness_layers})
+  if(NOT TARGET ${layer})
+    message(STATUS "bgonav: module harness skipped, it needs ${layer}")
+    return()
+  endif()
+endforeach()
+add_library(bgonav_harness INTERFACE)
+add_library(bgonav::harness ALIAS bgonav_harness)
+set_target_properties(bgonav_harness PROPERTIES EXPORT_NAME harness)
+target_link_libraries(bgonav_harness INTERFACE ${harness_layers})
+install(TARGETS bgonav_harness EXPORT bgonavTargets)

@@ -19,17 +19,17 @@ namespace bgonav
         - a CLI usage error (unknown option, missing argument): one line to stderr, exit code 2. */
 
     /** \brief `bgonav plan SCENARIO --planner NAME ...`: global planning runs, JSON and SVG output
-        (harness/src/PlanCommand.cpp). */
+        (harness/cli/src/PlanCommand.cpp). */
     void addPlanCommand(CLI::App &app);
 
     /** \brief `bgonav sim SCENARIO ...`: global plan plus local controller in closed loop
-        (harness/src/SimCommand.cpp, owned by the simulation side). */
+        (harness/cli/src/SimCommand.cpp, owned by the simulation side). */
     void addSimCommand(CLI::App &app);
 
     /** \brief `bgonav bench ...`: benchmark tables over several planners/controllers
-        (harness/src/BenchCommand.cpp). */
+        (harness/cli/src/BenchCommand.cpp). */
     void addBenchCommand(CLI::App &app);
 
-    /** \brief `bgonav reproduce ...`: re-runs the thesis experiments T1-T6 (harness/src/ReproduceCommand.cpp). */
+    /** \brief `bgonav reproduce ...`: re-runs the thesis experiments T1-T6 (harness/cli/src/ReproduceCommand.cpp). */
     void addReproduceCommand(CLI::App &app);
 }  // namespace bgonav
