@@ -78,8 +78,7 @@ namespace
     using anytime::Reference;
     constexpr double kInf = std::numeric_limits<double>::infinity();
     constexpr double kWithin = 1.05;
-    // BGO-RRT-Connect's setting for large maps with many routes (chosen on AcrosstheCape, 10 runs each:
-    // k 4 / f 4 reached 5 % in 5/10, k 6 / f 4 in 9/10 at about 0.9 s, k 10 / f 4 in 9/10 at about 1.2 s).
+    // BGO-RRT-Connect's setting for large maps with many routes, chosen on AcrosstheCape (docs/design.md).
     constexpr const char *kLargeMapNeighbors = "6";
     constexpr const char *kLargeMapExplore = "4";
     // The anytime row's growth between graph searches, set explicitly so that the label stays true.

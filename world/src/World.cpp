@@ -237,8 +237,8 @@ namespace bgonav
         // point of a box that spans z = 0 to any point of that plane lies in the plane too, so any
         // thickness is exact (sphere-box tests and distances are closed-form in FCL; the swept test is
         // ours). The slab is kept thin on purpose: FCL's AABB tree splits nodes along their longest
-        // axis, and a thick extrusion made that z for every node below the map's size, degrading the
-        // tree to a near-linear scan (measured: 16 us per state check on a 21 847-box map).
+        // axis, and a thick extrusion would make that z for every node below the map's size, degrading
+        // the tree to a near-linear scan.
         const double halfThickness = 1e-3;
 
         fcl_->objects.reserve(obstacles_.size());

@@ -46,12 +46,8 @@ namespace bgonav::reproduce
                      "anytime_benchmark --validation --runs 15"),
             fragment("anytime_3d.md", "Anytime on the public 3D maps",
                      "anytime_benchmark --3d --runs 15"),
-            // 15 runs leave a verdict to chance where a planner reaches 5 % in about half of its runs (T2's
-            // RRTConnect: 9 of 15, and 43 of 100). Measured again with 100 runs: every query whose 15-run verdict,
-            // either way, rests on an OMPL planner within 5 % in 30-70 % of its runs, and the two smallest winning
-            // ratios of the rest (den312d's first query, 1.25, and T3, 1.29); then every query whose 15-run
-            // interval held 1 (den312d's second query, Berlin_0_256's first), and AR0011SR's held-out query, whose
-            // 100-run interval held 1, with 200.
+            // Queries whose 15-run verdict is left to chance (a planner within 5 % in about half of its runs,
+            // or an interval holding 1) measured again with more runs (docs/benchmarking.md).
             fragment("anytime_100runs_t2.md", "Anytime, 100 runs: T2",
                      "anytime_benchmark --problem T2 --runs 100"),
             fragment("anytime_100runs_t3.md", "Anytime, 100 runs: T3",

@@ -256,8 +256,8 @@ std::vector<bgonav::BenchPlannerSummary> bgonav::runBench(const BenchRequest &re
             progress(event);
     });
 
-    // Benchmark's own simplification is simplifyMax, which never returns on some B-spline paths of the BGO planners
-    // (seen: bgo-rrt-connect on T3 with seed 46); the post-run event simplifies instead, bounded in time.
+    // Benchmark's own simplification is simplifyMax, which can fail to return on B-spline paths of the BGO
+    // planners; the post-run event simplifies instead, bounded in time.
     ot::Benchmark::Request benchRequest(request.timeLimit, request.memoryLimit, unsigned(runs.size()),
                                         0.05 /* s between progress samples */, false /* displayProgress */,
                                         false /* saveConsoleOutput */, false /* simplify */);

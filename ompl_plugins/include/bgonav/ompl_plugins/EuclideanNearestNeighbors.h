@@ -37,9 +37,8 @@ namespace bgonav
         /** \brief The coordinates of an element: a pointer to `dimension` doubles. */
         using Coordinates = std::function<const double *(const T &)>;
 
-        /** \brief Default hand-over size. benchmarks/nearest_neighbors_benchmark, uniform points: at 512 the scan
-            still costs 0.57 (2D) and 0.50 (3D) of the GNAT's nearest() and 0.95 and 0.86 of its nearestK(7); at
-            1024, 0.97 and 0.81, 1.27 and 1.11. */
+        /** \brief Default hand-over size from the scan to the GNAT: the size up to which the scan is still
+            faster (chosen with benchmarks/nearest_neighbors_benchmark; docs/design.md). */
         static constexpr std::size_t kDefaultGnatThreshold = 512;
 
         EuclideanNearestNeighbors(unsigned int dimension, Coordinates coordinates,

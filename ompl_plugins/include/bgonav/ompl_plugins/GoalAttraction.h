@@ -27,13 +27,8 @@ namespace bgonav
 
         So in free space the planner is the thesis's BGO-RRT; once it is stuck, it degrades to plain
         RRT, which is probabilistically complete, until it makes progress again. decay = 1 switches the
-        mechanism off (pure thesis behaviour). One schedule per tree.
-
-        The default decay 0.5 is chosen by measurement (`planner_benchmark sweep 50`, median tree vertices of
-        BGO-RRT-Connect, μ = α = 2, root target): T1/T2/T3/U trap = 95/86/352/1180 at 0.5, 96/90/348/1148 at 0.8,
-        96/97/354/1133 at 0.9 and 118/350/578/2665 at 1 (off); all solved 50/50 and the trap 20/20 for every
-        decay < 1, and BGO-RRT with decay 1 solves the trap 0/20. 0.5-0.9 are within run-to-run noise of each
-        other; switching the schedule off is worse on every map. */
+        mechanism off (pure thesis behaviour). One schedule per tree. The default decay 0.5 was chosen with
+        `planner_benchmark sweep` (docs/design.md). */
     class AttractionSchedule
     {
     public:

@@ -23,15 +23,14 @@ namespace bgonav
                      const ompl::base::PlannerTerminationCondition &ptc =
                          ompl::base::plannerNonTerminatingCondition());
 
-    /** \brief Deterministic corner cutting after greedyPrune() (not in the thesis; an addition measured in the
-        benchmark): each interior vertex v between u and w is replaced by P = v + t(u − v) and Q = v + t(w − v)
+    /** \brief Deterministic corner cutting after greedyPrune() (not in the thesis; an addition): each interior vertex v between u and w is replaced by P = v + t(u − v) and Q = v + t(w − v)
         with the largest t in (0, 1) found by bisection for which P → Q passes `si->checkMotion` and the
         kinematic constraints (length of the three new segments, turns at P and Q, climb). Greedy pruning only
         keeps tree vertices, which lie off the obstacle corners; cutting the corners pulls the polyline taut
         around them. The bisection stops at a resolution of 5e-4 of the input length (distance along the shorter leg),
         and the smallest useful cut is tested first, so a corner that is already taut costs one motion check.
         `rounds` passes, each followed by a linear pass that drops vertices whose neighbours see each other (O(n)
-        motion checks; a full greedyPrune() per round cost O(n^2) and, measured on T3, shortened nothing more);
+        motion checks, where a full greedyPrune() per round would cost O(n^2));
         stops early when a pass gains less than the resolution. Never lengthens the path;
         keeps it valid. Returns false if ptc fired (the path is still valid). */
     bool tightenCorners(ompl::geometric::PathGeometric &path, const KinematicConstraints &constraints = {},
