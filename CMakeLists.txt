@@ -19,8 +19,8 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
 option(BGONAV_BUILD_TESTS "Build the unit tests" ON)
 option(BGONAV_BUILD_BENCHMARKS "Build the benchmark programs" ON)
-set(BGONAV_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Folder of third-party benchmark maps (Moving AI, OMPL, BARN)")
+# The public benchmark maps (Moving AI, ETH forest) the tests, maps/ and benchmarks read; see data/README.md.
+set(BGONAV_DATA_DIR "${PROJECT_SOURCE_DIR}/data")
 
 set(BGONAV_WARNINGS -Wall -Wextra)
 

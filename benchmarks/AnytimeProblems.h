@@ -145,7 +145,7 @@ namespace anytime
                                                  const std::string &scenFile, bool anyAngle, std::size_t count,
                                                  std::size_t skip = 0, bool visibility = true)
     {
-        const std::string dir = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/";
+        const std::string dir = std::string(BGONAV_DATA_DIR) + "/movingai/";
         const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(dir + mapFile, 1.0);
         bgonav::Scenario scenario;
         scenario.file = "movingai/" + mapFile;
@@ -198,7 +198,7 @@ namespace anytime
         reproduces it, WorldWarframeTest) but only an upper bound of the any-angle optimum. forest0 has none. */
     inline std::vector<Problem> voxelProblems(std::size_t count)
     {
-        const std::string data = std::string(BGONAV_SHARED_DATA_DIR) + "/3d/";
+        const std::string data = std::string(BGONAV_DATA_DIR) + "/3d/";
         std::vector<Problem> problems;
         auto base = [&](const std::string &mapsFile) {
             Problem p;

@@ -9,7 +9,7 @@ foreach(source ${benchmark_sources})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE bgonav::harness yaml-cpp nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE
-    BGONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BGONAV_SHARED_DATA_DIR="${BGONAV_SHARED_DATA_DIR}")
+    BGONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BGONAV_DATA_DIR="${BGONAV_DATA_DIR}")
   target_compile_options(${name} PRIVATE ${BGONAV_WARNINGS})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endforeach()

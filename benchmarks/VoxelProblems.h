@@ -1,6 +1,6 @@
 #pragma once
 
-// The public 3D problem files (../shared/data/3d), read once for every benchmark that uses them: Moving AI's
+// The public 3D problem files (data/3d), read once for every benchmark that uses them: Moving AI's
 // .3dscen (start voxel, goal voxel, 26-connected optimum) and ETH forest_gen's start_and_end.csv.
 
 #include <algorithm>

@@ -301,7 +301,7 @@ int main(int argc, char **argv)
 {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const std::string data = BGONAV_SHARED_DATA_DIR;
+    const std::string data = BGONAV_DATA_DIR;
     const std::string mapFile = argc > 1 ? argv[1] : data + "/movingai/random/random512-10-0.map";
     const std::string scenFile = argc > 2 ? argv[2] : mapFile + ".scen";
     const std::size_t count = argc > 3 ? std::stoul(argv[3]) : 100;

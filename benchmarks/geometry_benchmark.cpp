@@ -71,7 +71,7 @@ namespace
 
     Scene movingAi(const std::string &relative, double radius)
     {
-        const std::string file = std::string(BGONAV_SHARED_DATA_DIR) + "/" + relative;
+        const std::string file = std::string(BGONAV_DATA_DIR) + "/" + relative;
         const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(file, 1.0);
         auto boxes = bgonav::mergeOccupiedCells(grid);
         return {relative, std::make_shared<World>(2, grid.bounds(), std::move(boxes)), radius};
@@ -225,7 +225,7 @@ int main(int argc, char **argv)
                             "movingai/maze/maze512-1-0.map", "movingai/street/Berlin_0_512.map",
                             "movingai/bg512/AR0011SR.map"})
     {
-        const auto grid = bgonav::loadMovingAiMap(std::string(BGONAV_SHARED_DATA_DIR) + "/" + map, 1.0);
+        const auto grid = bgonav::loadMovingAiMap(std::string(BGONAV_DATA_DIR) + "/" + map, 1.0);
         std::size_t occupied = 0;
         for (auto v : grid.occupied)
             occupied += v;

@@ -458,7 +458,7 @@ int main(int argc, char **argv)
     try
     {
         // den312d, scenario line 'bucket 31: (60,12) -> (63,76)', read from the .scen file with its optimum.
-        const std::string dir = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/dao/";
+        const std::string dir = std::string(BGONAV_DATA_DIR) + "/movingai/dao/";
         const std::string map = dir + "den312d.map";
         double octile = std::nan("");
         {

@@ -1,4 +1,4 @@
-// Global planners on the public Moving AI grid benchmarks (/work/shared/data/movingai, see its README): success
+// Global planners on the public Moving AI grid benchmarks (data/movingai, see its README): success
 // within a time limit, median solve time, and median path length relative to the scenario's octile optimum and,
 // for the 201 GPPC any-angle problems on AcrosstheCape, to the any-angle (Euclidean) optimum.
 //
@@ -316,7 +316,7 @@ int main(int argc, char **argv)
     }
     auto isLattice = [](const std::string &planner) { return planner == "astar" || planner == "dijkstra"; };
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    const std::string dataDir = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/";
+    const std::string dataDir = std::string(BGONAV_DATA_DIR) + "/movingai/";
     std::ofstream csv;
     if (!csvFile.empty())
     {

@@ -1,4 +1,4 @@
-// Global planners on the public 3D maps (/work/shared/data/3d, see its README): success within a time limit,
+// Global planners on the public 3D maps (data/3d, see its README): success within a time limit,
 // median solve time, and median path length relative to a reference, beside each other in one run. The maps and
 // radii are those of maps/warframe_complex.yaml and maps/forest0.yaml; the problems come from the data folder.
 //
@@ -239,7 +239,7 @@ int main(int argc, char **argv)
     if (!(timeLimit > 0.0) || !(astarLimit > 0.0))
         return usage("time limits must be positive");
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    const std::string data = std::string(BGONAV_SHARED_DATA_DIR) + "/3d/";
+    const std::string data = std::string(BGONAV_DATA_DIR) + "/3d/";
 
     // The scenario files of maps/ (their radii and inflation), the problem files from the data folder.
     const bgonav::Scenario complex = bgonav::loadScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/warframe_complex.yaml");

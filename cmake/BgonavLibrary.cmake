@@ -53,7 +53,7 @@ function(bgonav_add_test_suite folder)
   target_include_directories(${target} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${target} PRIVATE
     BGONAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    BGONAV_SHARED_DATA_DIR="${BGONAV_SHARED_DATA_DIR}"
+    BGONAV_DATA_DIR="${BGONAV_DATA_DIR}"
     BGONAV_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_compile_options(${target} PRIVATE ${BGONAV_WARNINGS})
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -4,7 +4,7 @@
 # unknown space are both free. Start and goal are trial 0 of start_and_end.csv (map 0), 1 m above ground.
 # The paper checks paths with a 1.0 x 1.0 x 0.8 m box; the sphere here (0.4 m + one 0.1 m voxel of
 # inflation) fits in the 1.2 x 1.2 x 1.0 m box that the data's README guarantees free at every start and goal.
-map: {octomap: ../../shared/data/3d/forest_gen/forest0.bt}
+map: {octomap: ../data/3d/forest_gen/forest0.bt}
 start: [-1.723340, -4.168233, 1.0]
 goal: [3.230813, 0.271203, 1.0]
 uav:

@@ -20,3 +20,15 @@ if(TARGET bgonav_reproduce_tests)
   add_dependencies(bgonav_reproduce_tests bgonav_cli)
   target_compile_definitions(bgonav_reproduce_tests PRIVATE BGONAV_CLI="$<TARGET_FILE:bgonav_cli>")
 endif()
+
+# Checks of the repository itself (shell scripts, not gtest): a clone holds everything it reads and its data
+# match data/SHA256SUMS; the script that writes docs/anytime_long_runs.md assembles and re-measures sections.
+find_program(BGONAV_GIT git)
+if(BGONAV_GIT AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
+  add_test(NAME repository.self_contained
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/repository/self_contained.sh" "${PROJECT_SOURCE_DIR}")
+else()
+  message(STATUS "bgonav: test repository.self_contained skipped, it needs git and a git checkout")
+endif()
+add_test(NAME repository.anytime_long_runs
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/repository/anytime_long_runs_test.sh" "${PROJECT_SOURCE_DIR}")

@@ -46,36 +46,10 @@ namespace bgonav::reproduce
                      "anytime_benchmark --validation --runs 15"),
             fragment("anytime_3d.md", "Anytime on the public 3D maps",
                      "anytime_benchmark --3d --runs 15"),
-            // 15 runs leave a verdict to chance where a planner reaches 5 % in about half of its runs (T2's
-            // RRTConnect: 9 of 15, and 43 of 100). Measured again with 100 runs: every query whose 15-run verdict,
-            // either way, rests on an OMPL planner within 5 % in 30-70 % of its runs, and the two smallest winning
-            // ratios of the rest (den312d's first query, 1.25, and T3, 1.29); then every query whose 15-run
-            // interval held 1 (den312d's second query, Berlin_0_256's first), and AR0011SR's held-out query, whose
-            // 100-run interval held 1, with 200.
-            fragment("anytime_100runs_t2.md", "Anytime, 100 runs: T2",
-                     "anytime_benchmark --problem T2 --runs 100"),
-            fragment("anytime_100runs_t3.md", "Anytime, 100 runs: T3",
-                     "anytime_benchmark --problem T3 --runs 100"),
-            fragment("anytime_100runs_den312d.md", "Anytime, 100 runs: den312d (53,3)->(62,78)",
-                     "anytime_benchmark --problem '(53,3)' --runs 100"),
-            fragment("anytime_100runs_den312d_2.md", "Anytime, 100 runs: den312d (55,8)->(64,77)",
-                     "anytime_benchmark --problem '(55,8)' --runs 100"),
-            fragment("anytime_100runs_arena2_1.md", "Anytime, 100 runs: the held-out arena2 query (258,203)->(6,97)",
-                     "anytime_benchmark --held-out --problem '(258,203)' --runs 100"),
-            fragment("anytime_100runs_arena2_2.md", "Anytime, 100 runs: the held-out arena2 query (268,190)->(1,112)",
-                     "anytime_benchmark --held-out --problem '(268,190)' --runs 100"),
-            fragment("anytime_100runs_ar0011sr.md", "Anytime, 100 runs: the held-out AR0011SR query (184,164)->(460,186)",
-                     "anytime_benchmark --held-out --problem '(184,164)' --runs 100"),
-            fragment("anytime_200runs_ar0011sr.md", "Anytime, 200 runs: the held-out AR0011SR query (184,164)->(460,186)",
-                     "anytime_benchmark --held-out --problem '(184,164)' --runs 200"),
-            fragment("anytime_100runs_berlin_1.md", "Anytime, 100 runs: the Berlin_0_256 validation query (255,237)->(0,181)",
-                     "anytime_benchmark --validation --problem '(255,237)' --runs 100"),
-            fragment("anytime_100runs_berlin.md", "Anytime, 100 runs: the Berlin_0_256 validation query (22,6)->(253,255)",
-                     "anytime_benchmark --validation --problem '(22,6)->(253,255)' --runs 100"),
-            fragment("anytime_100runs_forest0_1.md", "Anytime, 100 runs: the forest0 3D query (3.54,4.32,1.00)->(-3.72,-3.57,1.00)",
-                     "anytime_benchmark --3d --problem '(3.54,4.32,1.00)' --runs 100"),
-            fragment("anytime_100runs_forest0.md", "Anytime, 100 runs: the forest0 3D query (-4.42,-3.74,1.00)->(2.55,4.28,1.00)",
-                     "anytime_benchmark --3d --problem '(-4.42,-3.74,1.00)' --runs 100"),
+            // The close queries with 100 and 200 runs: one file, a section per query, written by a script that
+            // runs anytime_benchmark once per query (its header says which queries and why).
+            Fragment{"anytime_long_runs.md", "Anytime with 100 and 200 runs: the queries whose 15-run verdict was close",
+                     "bash scripts/anytime_long_runs.sh --out " + dir + "/anytime_long_runs.md"},
         };
     }
 

@@ -239,10 +239,11 @@ namespace bgonav::reproduce
            << "average before: " << info.loadBefore << "; after: " << info.loadAfter << ")\n\n"
            << "Every **thesis** column is a citation of the numbers the thesis publishes (sections 3.4, 4.2, 4.5, "
               "4.6), not a result of ours. The scenario files are reconstructions that keep every number the thesis "
-              "gives (NOTES 13, maps/README.md), so compare by ranking and by ratio between algorithms. Our planning "
-              "times are milliseconds of a C++/OMPL implementation on this machine, the thesis's are seconds "
-              "(NOTES 14). For the closed-loop tables T4-T6 the thesis's \"planning time\" is reported as flight "
-              "(simulated) time, and our real compute time is a separate column (NOTES 12).\n";
+              "gives ([thesis.md](thesis.md) §13, maps/README.md), so compare by ranking and by ratio between "
+              "algorithms. Our planning times are milliseconds of a C++/OMPL implementation on this machine, the "
+              "thesis's are seconds ([thesis.md](thesis.md) §14). For the closed-loop tables T4-T6 the thesis's "
+              "\"planning time\" is reported as flight (simulated) time, and our real compute time is a separate "
+              "column ([thesis.md](thesis.md) §12).\n";
         for (const Table &t : tables)
             writeTable(md, t, options);
         return md.str();

@@ -1,4 +1,4 @@
-// The thesis's tables T1-T6 (NOTES.md): rows, columns and the published numbers. These numbers are
+// The thesis's tables T1-T6 (docs/thesis.md): rows, columns and the published numbers. These numbers are
 // citations of the thesis (sections 3.4, 4.2, 4.5, 4.6), printed beside ours as the reference; they are
 // never used as results.
 #include <optional>
@@ -45,10 +45,11 @@ namespace bgonav::reproduce
 
         const char *reconstructed =
             "The map is a reconstruction (the thesis prints sizes, start, goal and step, not the obstacle layout, "
-            "NOTES 13): compare rankings and ratios, not absolute figures.";
+            "[thesis.md](thesis.md) §13): compare rankings and ratios, not absolute figures.";
         const char *fasterTimes =
             "Our times are a C++/OMPL implementation's compute times in milliseconds; the thesis's are seconds from "
-            "a much slower implementation (NOTES 14), so only the ratios between algorithms are comparable.";
+            "a much slower implementation ([thesis.md](thesis.md) §14), so only the ratios between algorithms are "
+            "comparable.";
         const char *routeTurn =
             "The key-point route's own turning (successful runs) is the turn from the start heading into the route "
             "the controller is given (the global path's key points, thesis 4.4) plus the turn at each of its "
@@ -57,8 +58,8 @@ namespace bgonav::reproduce
             "and in T6 the dodges), below it the corners the controller rounds off.";
         const char *simTime =
             "The thesis's \"planning time\" of the closed-loop runs (e.g. 172.7 s) can only be the simulated time to "
-            "reach the goal (NOTES 12); we report it as *flight time* and, separately, the real compute time "
-            "(global planning + every control step).";
+            "reach the goal ([thesis.md](thesis.md) §12); we report it as *flight time* and, separately, the real "
+            "compute time (global planning + every control step).";
     }  // namespace
 
     std::vector<Table> thesisTables()

@@ -1,4 +1,4 @@
-// The clamped cubic B-spline of thesis §3.2.3 / NOTES §8 (declared in PathPostProcessing.h).
+// The clamped cubic B-spline of thesis §3.2.3 / docs/thesis.md §8 (declared in PathPostProcessing.h).
 
 #include <algorithm>
 #include <limits>

@@ -20,7 +20,7 @@ namespace ob = ompl::base;
 
 namespace
 {
-    const std::string dataDir = BGONAV_SHARED_DATA_DIR;
+    const std::string dataDir = BGONAV_DATA_DIR;
 
     struct Quiet
     {

@@ -64,7 +64,7 @@ namespace
     void runMap(const std::string &map, const std::string &scen, std::size_t perFile)
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-        const std::string dir = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/";
+        const std::string dir = std::string(BGONAV_DATA_DIR) + "/movingai/";
         const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(dir + map, 1.0);
         const bgonav::World world(2, grid.bounds(), bgonav::mergeOccupiedCells(grid));
         auto si = testworlds::makeSpace(2, {0, 0, 0}, {double(grid.width), double(grid.height), 0});

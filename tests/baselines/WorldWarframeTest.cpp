@@ -50,7 +50,7 @@ namespace
 TEST(GridSearchOnVoxelWorld, AStarReproducesTheWarframeOptima)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    const std::string dir = std::string(BGONAV_SHARED_DATA_DIR) + "/3d/movingai_warframe/";
+    const std::string dir = std::string(BGONAV_DATA_DIR) + "/3d/movingai_warframe/";
     const bgonav::VoxelGrid grid = bgonav::loadWarframeMap(dir + "Complex.3dmap", 1.0);
     auto world = std::make_shared<const bgonav::World>(3, grid.bounds(), bgonav::mergeOccupiedVoxels(grid));
     auto si = testworlds::makeSpace(3, {0, 0, 0}, {double(grid.nx), double(grid.ny), double(grid.nz)});

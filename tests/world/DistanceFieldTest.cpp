@@ -100,7 +100,7 @@ TEST(DistanceField2D, ThinBoxesBetweenSampleRowsAreSeen)
 
 TEST(DistanceField2D, GridWorldFieldMatchesExactDistance)
 {
-    const OccupancyGrid g = loadMovingAiMap(test::sharedData("movingai/dao/den312d.map"), 1.0);
+    const OccupancyGrid g = loadMovingAiMap(test::dataFile("movingai/dao/den312d.map"), 1.0);
     const World w(2, g.bounds(), mergeOccupiedCells(g));
     const DistanceField2D field(w, 0.25);
     std::mt19937_64 rng(3);

@@ -10,7 +10,7 @@
 #include "bgonav/world/World.h"
 
 using namespace bgonav;
-using bgonav::test::sharedData;
+using bgonav::test::dataFile;
 using bgonav::test::TempDir;
 
 namespace
@@ -113,7 +113,7 @@ namespace
 
 TEST(MovingAiMap, LoadsRandom32AndMatchesTheFileCellByCell)
 {
-    const std::string file = sharedData("movingai/mapf/random-32-32-20.map");
+    const std::string file = dataFile("movingai/mapf/random-32-32-20.map");
     const OccupancyGrid g = loadMovingAiMap(file, 1.0);
     ASSERT_EQ(g.width, 32);
     ASSERT_EQ(g.height, 32);
@@ -132,7 +132,7 @@ TEST(MovingAiMap, LoadsRandom32AndMatchesTheFileCellByCell)
 
 TEST(MovingAiMap, CellCentreConventionIsExactAndInvertible)
 {
-    const std::string file = sharedData("movingai/mapf/random-32-32-20.map");
+    const std::string file = dataFile("movingai/mapf/random-32-32-20.map");
     const double cell = 0.5;
     const OccupancyGrid g = loadMovingAiMap(file, cell);
     EXPECT_EQ(movingAiCellCenter(g, 0, 0), Eigen::Vector2d(0.25, 15.75));
@@ -157,7 +157,7 @@ TEST(MovingAiMap, MirroringKeepsDistancesScaledByTheCellSize)
 {
     // The y flip is a mirror, so a length between Moving AI cells (as in the .scen files), times the
     // cell size, is the length between their centres here.
-    const std::string dir = sharedData("movingai/dao/");
+    const std::string dir = dataFile("movingai/dao/");
     const OccupancyGrid g = loadMovingAiMap(dir + "den312d.map", 2.0);
     EXPECT_EQ(g.width, 65);
     EXPECT_EQ(g.height, 81);
@@ -168,7 +168,7 @@ TEST(MovingAiMap, MirroringKeepsDistancesScaledByTheCellSize)
 
 TEST(MovingAiMap, StreetMapWithCrlfLoads)
 {
-    const std::string file = sharedData("movingai/street/Berlin_0_256.map");
+    const std::string file = dataFile("movingai/street/Berlin_0_256.map");
     const OccupancyGrid g = loadMovingAiMap(file, 1.0);
     EXPECT_EQ(g.width, 256);
     EXPECT_EQ(g.height, 256);
@@ -183,12 +183,12 @@ TEST(MovingAiMap, Merging512MapsGivesFewBoxesAndAnExactUnion)
 {
     for (const char *name : {"movingai/random/random512-10-0.map", "movingai/room/8room_000.map"})
     {
-        const OccupancyGrid g = loadMovingAiMap(sharedData(name), 1.0);
+        const OccupancyGrid g = loadMovingAiMap(dataFile(name), 1.0);
         const auto boxes = mergeOccupiedCells(g);
         expectExactCover(g, boxes);
         EXPECT_LT(boxes.size(), occupiedCount(g)) << name;
     }
-    const OccupancyGrid room = loadMovingAiMap(sharedData("movingai/room/8room_000.map"), 1.0);
+    const OccupancyGrid room = loadMovingAiMap(dataFile("movingai/room/8room_000.map"), 1.0);
     EXPECT_LT(mergeOccupiedCells(room).size(), occupiedCount(room) / 5);
 }
 

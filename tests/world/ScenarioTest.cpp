@@ -93,7 +93,7 @@ TEST(Scenario, MovingAiMapRelativeToTheScenario)
 TEST(Scenario, RealMovingAiMapAndRosMap)
 {
     TempDir dir;
-    const std::string real = test::sharedData("movingai/dao/den312d.map");
+    const std::string real = test::dataFile("movingai/dao/den312d.map");
     // The first problem of den312d.map.scen: Moving AI cells (10, 11) -> (13, 12), both free; their
     // centres are (10.5, 81 - 11 - 0.5) and (13.5, 81 - 12 - 0.5) here. A planning radius of 0.4 < 0.5
     // fits in any free cell.

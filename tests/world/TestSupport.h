@@ -19,9 +19,10 @@
 
 namespace bgonav::test
 {
-    inline std::string sharedData(const std::string &relative)
+    /** \brief Path of `relative` inside the repository's data/ folder (the public benchmark maps). */
+    inline std::string dataFile(const std::string &relative)
     {
-        return std::string(BGONAV_SHARED_DATA_DIR) + "/" + relative;
+        return std::string(BGONAV_DATA_DIR) + "/" + relative;
     }
 
     /** \brief A fresh folder under /tmp, removed with its files at the end of the test. */

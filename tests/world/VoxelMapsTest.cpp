@@ -1,5 +1,5 @@
 // The 3D map formats: Moving AI voxel maps (.3dmap) and OctoMap binary trees (.bt), their merge into boxes,
-// and scenarios that name them. The files are the public benchmark maps in ../shared/data/3d; the checks
+// and scenarios that name them. The files are the public benchmark maps in data/3d; the checks
 // read them independently (the .3dmap lines by hand, the OctoMap through liboctomap's own queries).
 
 #include <fstream>
@@ -15,7 +15,7 @@
 #include "bgonav/world/World.h"
 
 using namespace bgonav;
-using bgonav::test::sharedData;
+using bgonav::test::dataFile;
 using bgonav::test::TempDir;
 
 namespace
@@ -61,11 +61,11 @@ namespace
 
 TEST(WarframeMap, LoadsComplexAndMatchesTheFileVoxelByVoxel)
 {
-    const VoxelGrid g = loadWarframeMap(sharedData(kComplex), 1.0);
+    const VoxelGrid g = loadWarframeMap(dataFile(kComplex), 1.0);
     EXPECT_EQ(g.nx, 246);
     EXPECT_EQ(g.ny, 154);
     EXPECT_EQ(g.nz, 205);
-    std::ifstream in(sharedData(kComplex));
+    std::ifstream in(dataFile(kComplex));
     std::string header;
     std::getline(in, header);
     EXPECT_EQ(header, "voxel 246 154 205");
@@ -79,14 +79,14 @@ TEST(WarframeMap, LoadsComplexAndMatchesTheFileVoxelByVoxel)
     EXPECT_EQ(b.min, Eigen::Vector3d::Zero());
     EXPECT_EQ(b.max, Eigen::Vector3d(246, 154, 205));
     // cell_size scales the voxels and keeps the origin.
-    const VoxelGrid half = loadWarframeMap(sharedData(kComplex), 0.5);
+    const VoxelGrid half = loadWarframeMap(dataFile(kComplex), 0.5);
     EXPECT_EQ(half.occupied, g.occupied);
     EXPECT_EQ(half.voxelCenter(10, 20, 30), Eigen::Vector3d(5.25, 10.25, 15.25));
 }
 
 TEST(WarframeMap, MergingGivesFewBoxesAndAnExactUnion)
 {
-    const VoxelGrid g = loadWarframeMap(sharedData(kComplex), 1.0);
+    const VoxelGrid g = loadWarframeMap(dataFile(kComplex), 1.0);
     const std::vector<Box> boxes = mergeOccupiedVoxels(g);
     expectExactCover(g, boxes);
     EXPECT_LT(boxes.size(), g.occupiedCount() / 5);
@@ -125,7 +125,7 @@ TEST(WarframeMap, BadFilesNameFileAndLine)
 
 TEST(OctoMapFile, LoadsForestAndAgreesWithOctoMapsOwnQueries)
 {
-    const VoxelGrid g = loadOctoMap(sharedData(kForest));
+    const VoxelGrid g = loadOctoMap(dataFile(kForest));
     EXPECT_DOUBLE_EQ(g.resolution, 0.1);
     const Bounds b = g.bounds();
     for (int a = 0; a < 3; ++a)
@@ -134,7 +134,7 @@ TEST(OctoMapFile, LoadsForestAndAgreesWithOctoMapsOwnQueries)
         EXPECT_NEAR(b.max[a], a == 2 ? 5.0 : 5.0, 1e-9) << a;
     }
     octomap::OcTree tree(0.1);
-    ASSERT_TRUE(tree.readBinary(sharedData(kForest)));
+    ASSERT_TRUE(tree.readBinary(dataFile(kForest)));
     // Every voxel centre: occupied in the grid exactly when the tree's leaf there is occupied.
     std::size_t occupied = 0;
     for (int z = 0; z < g.nz; ++z)
@@ -161,7 +161,7 @@ TEST(OctoMapFile, BadFilesNameTheFile)
     EXPECT_INPUT_ERROR(loadOctoMap(missing), missing, "", "cannot open");
     const std::string text = dir.write("a.bt", "voxel 2 2 2\n");
     EXPECT_INPUT_ERROR(loadOctoMap(text), text, "header", "not an OctoMap binary tree");
-    std::ifstream in(sharedData(kForest), std::ios::binary);
+    std::ifstream in(dataFile(kForest), std::ios::binary);
     std::ostringstream whole;
     whole << in.rdbuf();
     const std::string truncated = dir.write("b.bt", whole.str().substr(0, 3000));
@@ -170,14 +170,14 @@ TEST(OctoMapFile, BadFilesNameTheFile)
     EXPECT_INPUT_ERROR(loadOctoMap(truncated), truncated, "data", "Tree size mismatch");
     EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
     testing::internal::CaptureStderr();
-    EXPECT_GT(loadOctoMap(sharedData(kForest)).occupiedCount(), 0u);
+    EXPECT_GT(loadOctoMap(dataFile(kForest)).occupiedCount(), 0u);
     EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
 }
 
 TEST(VoxelScenario, WarframeAndOctoMapScenariosAre3DWithTheMapsBoundsAndBoxes)
 {
     TempDir dir;
-    const std::string complex = sharedData(kComplex);
+    const std::string complex = dataFile(kComplex);
     const std::string file = dir.write("w.yaml", "map: {warframe: " + complex +
                                                      ", cell_size: 2}\nstart: [189, 179, 253]\ngoal: [321, 119, "
                                                      "189]\ninflation: 0\nuav: {radius: 0.001}\n");
@@ -194,7 +194,7 @@ TEST(VoxelScenario, WarframeAndOctoMapScenariosAre3DWithTheMapsBoundsAndBoxes)
     // A blocked voxel of the file is an obstacle of the world at its centre (file voxel 72 55 58, 2 m each).
     EXPECT_FALSE(w.isFree(Eigen::Vector3d(145, 111, 117), 0.001));
 
-    const std::string forest = dir.write("f.yaml", "map: {octomap: " + sharedData(kForest) +
+    const std::string forest = dir.write("f.yaml", "map: {octomap: " + dataFile(kForest) +
                                                        "}\nstart: [-1.72334, -4.168233, 1.0]\ngoal: [3.230813, "
                                                        "0.271203, 1.0]\nuav: {radius: 0.4}\n");
     const Scenario f = loadScenario(forest);
@@ -207,14 +207,14 @@ TEST(VoxelScenario, WarframeAndOctoMapScenariosAre3DWithTheMapsBoundsAndBoxes)
 TEST(VoxelScenario, BadMapBlocksAreRefusedWithTheField)
 {
     TempDir dir;
-    const std::string complex = sharedData(kComplex);
+    const std::string complex = dataFile(kComplex);
     const std::string flatBounds = dir.write("a.yaml", "map: {warframe: " + complex +
                                                            "}\nbounds: [0, 0, 10, 10]\nstart: [1, 1, 1]\ngoal: [2, 2, 2]\n");
     EXPECT_INPUT_ERROR(loadScenario(flatBounds), flatBounds, "bounds", "6 numbers");
-    const std::string two = dir.write("b.yaml", "map: {warframe: " + complex + ", octomap: " + sharedData(kForest) +
+    const std::string two = dir.write("b.yaml", "map: {warframe: " + complex + ", octomap: " + dataFile(kForest) +
                                                     "}\nstart: [1, 1, 1]\ngoal: [2, 2, 2]\n");
     EXPECT_INPUT_ERROR(loadScenario(two), two, "map", "exactly one of");
-    const std::string octoCell = dir.write("c.yaml", "map: {octomap: " + sharedData(kForest) +
+    const std::string octoCell = dir.write("c.yaml", "map: {octomap: " + dataFile(kForest) +
                                                          ", cell_size: 1}\nstart: [1, 1, 1]\ngoal: [2, 2, 2]\n");
     EXPECT_INPUT_ERROR(loadScenario(octoCell), octoCell, "map.cell_size", "own resolution");
     const std::string typo = dir.write("d.yaml", "map: {warfame: " + complex + "}\nstart: [1, 1, 1]\ngoal: [2, 2, 2]\n");

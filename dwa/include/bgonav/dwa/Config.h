@@ -22,7 +22,7 @@ namespace bgonav::dwa
     };
 
     /** \brief What the angular-change term Ang measures the end heading against.
-        Start: the rollout's start heading (NOTES 3 literally: penalises any turn within the horizon).
+        Start: the rollout's start heading (docs/thesis.md 3 literally: penalises any turn within the horizon).
         Path: the bearing of the current global-path leg (previous key point -> sub-goal).
         LineOfSight: the bearing from the UAV's current position to the sub-goal.
         With the thesis weights (a4 = 0.15 > a1 = 0.05) Start outweighs Heading for every turn, so the UAV

@@ -21,7 +21,7 @@ namespace bgonav::harness
 
     /** \brief Sum of the distances between successive positions. */
     double pathLength(const std::vector<TrajectorySample> &trajectory);
-    /** \brief Total turning angle (NOTES 12): sum of |delta heading| between successive samples, degrees;
+    /** \brief Total turning angle (docs/thesis.md 12): sum of |delta heading| between successive samples, degrees;
         each delta is wrapped to (-180, 180] so that a heading stored wrapped still counts the real turn. */
     double totalTurnDegrees(const std::vector<TrajectorySample> &trajectory);
     /** \brief Turning that following `polyline` exactly takes, starting at `initialHeading`: the turn into its

@@ -14,11 +14,11 @@ namespace bgonav
     /**
        @anchor gBGORRT
        @par Short description
-       BGO-RRT: an RRT whose extension step is attracted toward the goal (thesis §3.2.1, NOTES §6), followed by
+       BGO-RRT: an RRT whose extension step is attracted toward the goal (thesis §3.2.1, docs/thesis.md §6), followed by
        greedy pruning (§3.2.2), corner tightening (tightenCorners(), an addition: param `tighten`, default on;
        on the T3 map it brings the median length from 122 to 115 m against a 114.8 m optimum) and a clamped
        cubic B-spline (§3.2.3) of the solution. The UAV kinematic
-       constraints of §2.4 (NOTES §9) are enforced on every tree edge.
+       constraints of §2.4 (docs/thesis.md §9) are enforced on every tree edge.
 
        @par Details
        - Extension: P_new = P_near + μ û(P_rand − P_near) + w α û(P_goal − P_near), rescaled to |P_new − P_near| = μ,
@@ -48,7 +48,7 @@ namespace bgonav
          elsewhere (as BGORRTConnect; setNearestNeighbors() chooses another).
 
        @par External documentation
-       The bgo-nav thesis, "BGO-RRT and BGO-RRT-Connect", sections 3.2–3.3 (shared/thesis).
+       The bgo-nav thesis, "BGO-RRT and BGO-RRT-Connect", sections 3.2–3.3 (docs/thesis.md).
     */
     class BGORRT : public ompl::base::Planner
     {

@@ -17,7 +17,7 @@ namespace bgonav
     /**
        @anchor gBGORRTConnect
        @par Short description
-       BGO-RRT-Connect (thesis §4.2, NOTES §6): RRT-Connect whose extension step in each tree is attracted
+       BGO-RRT-Connect (thesis §4.2, docs/thesis.md §6): RRT-Connect whose extension step in each tree is attracted
        toward the other tree, followed by greedy pruning, corner tightening and a clamped cubic B-spline (as
        BGORRT).
 
@@ -25,7 +25,7 @@ namespace bgonav
        - Trees alternate as in RRT-Connect (the alternation survives repeated solve() calls). The extension step
          of the active tree is P_new = P_near + μ û(P_rand − P_near) + w α û(P_target − P_near), rescaled to μ;
          the connect step of the other tree stays the greedy, unattracted RRT-Connect step.
-       - `attraction_target`: "root" (default, NOTES §6): the start tree is attracted to the nearest goal-tree
+       - `attraction_target`: "root" (default, docs/thesis.md §6): the start tree is attracted to the nearest goal-tree
          root (a goal state), the goal tree to the nearest start. "nearest": toward the nearest node of the
          opposite tree (thesis §4.2 wording; one more nearest-neighbour query per extension).
        - Completeness: one AttractionSchedule per tree (GoalAttraction.h); failed extensions decay w by

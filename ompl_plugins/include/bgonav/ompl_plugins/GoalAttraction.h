@@ -6,7 +6,7 @@
 
 namespace bgonav
 {
-    /** \brief The goal-attracted step of thesis §3.2.1 / NOTES §6, on positions:
+    /** \brief The goal-attracted step of thesis §3.2.1 / docs/thesis.md §6, on positions:
         P_new = P_near + μ û(P_rand − P_near) + α û(P_target − P_near), then rescaled so that
         |P_new − P_near| = μ. A zero vector (P_rand or P_target equal to P_near) contributes nothing.
         Returns false when the combined direction vanishes (the sample pulls exactly against the target). */

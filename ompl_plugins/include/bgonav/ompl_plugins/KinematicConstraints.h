@@ -8,7 +8,7 @@
 
 namespace bgonav
 {
-    /** \brief The UAV kinematic constraints of thesis §2.4 (NOTES §9), on positions. A value of 0 switches a
+    /** \brief The UAV kinematic constraints of thesis §2.4 (docs/thesis.md §9), on positions. A value of 0 switches a
         constraint off. Angles are in radians here; the planners take them in degrees as parameters.
 
         - minSegmentLength L: every segment is at least L long.

@@ -7,7 +7,7 @@
 
 namespace bgonav
 {
-    /** \brief Greedy pruning of thesis §3.2.2 / NOTES §7, on any path of a supported space (PositionAccess).
+    /** \brief Greedy pruning of thesis §3.2.2 / docs/thesis.md §7, on any path of a supported space (PositionAccess).
 
         Deterministic: from the last state, connect to the farthest earlier state (lowest index) whose straight
         motion passes `si->checkMotion`, make that the current state, repeat until the first state. A shortcut
@@ -57,7 +57,7 @@ namespace bgonav
         unsigned int maxRepairRounds{64};
     };
 
-    /** \brief Clamped (open uniform) cubic B-spline of thesis §3.2.3 / NOTES §8 through the path's vertices as
+    /** \brief Clamped (open uniform) cubic B-spline of thesis §3.2.3 / docs/thesis.md §8 through the path's vertices as
         control points, evaluated span by span with de Boor's algorithm and sampled adaptively (BSplineOptions)
         into states. The curve starts at the first state and ends at the last (both copied exactly).
 
