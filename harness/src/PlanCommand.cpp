@@ -72,8 +72,8 @@ namespace
         svg.addSegments(goalTree, {"#fd8d3c", 0.7});
         svg.addPolyline(shown.path, {"#08306b", 2.5});
         drawStartGoal(svg, request.start.value_or(scenario.start), request.goal.value_or(scenario.goal));
-        svg.addCaption(request.planner + " on " + scenario.file + ", run " + std::to_string(shownIndex) + " (seed " +
-                       std::to_string(shown.seed) + ")");
+        svg.addCaption(request.planner + " on " + bgonav::scenarioCaptionName(scenario.file) + ", run " +
+                       std::to_string(shownIndex) + " (seed " + std::to_string(shown.seed) + ")");
         svg.addCaption(shown.solved ? "length " + format("%.1f", shown.length) + " m, " +
                                           std::to_string(shown.vertices) + " vertices, turn " +
                                           format("%.1f", shown.turnDegrees) + " deg"

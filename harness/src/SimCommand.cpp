@@ -154,8 +154,8 @@ namespace
         for (const auto &k : r.keyPoints)
             svg.addMarker(k, 3.5, {"#08519c", 1.0, "#9ecae1", 1.0, ""});
         bgonav::drawStartGoal(svg, scenario.start, scenario.goal);
-        svg.addCaption(runner.request().global + " + " + runner.localConfig().preset + " on " + scenario.file +
-                       ", seed " + std::to_string(r.seed));
+        svg.addCaption(runner.request().global + " + " + runner.localConfig().preset + " on " +
+                       bgonav::scenarioCaptionName(scenario.file) + ", seed " + std::to_string(r.seed));
         svg.addCaption((r.success ? "success" : "failure: " + r.outcome) + ", sim " + fmt("%.1f", r.simTime) +
                        " s, length " + fmt("%.1f", r.pathLength) + " m, turn " + fmt("%.0f", r.totalTurnDeg) +
                        " deg, collisions " + std::to_string(r.collisions));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -139,6 +140,11 @@ void bgonav::SvgWriter::addText(const Eigen::Vector2d &position, const std::stri
     const Eigen::Vector2d p = toPixels(position);
     body_ += "<text x=\"" + number(p.x()) + "\" y=\"" + number(p.y()) + "\" font-family=\"sans-serif\" font-size=\"" +
              number(fontPixels) + "\" fill=\"" + escapeXml(colour) + "\">" + escapeXml(text) + "</text>\n";
+}
+
+std::string bgonav::scenarioCaptionName(const std::string &scenarioFile)
+{
+    return std::filesystem::path(scenarioFile).filename().string();
 }
 
 void bgonav::SvgWriter::addCaption(const std::string &text, double fontPixels)

@@ -127,6 +127,9 @@ TEST(PlanCommand, T3WithBgoRrtConnectWritesJsonAndSvg)
     EXPECT_NE(svg.find("<polyline"), std::string::npos);
     EXPECT_NE(svg.find("<path d=\"M"), std::string::npos);  // the tree
     EXPECT_NE(svg.find("</svg>"), std::string::npos);
+    // The caption names the scenario by its file name, not by the folder it was given in.
+    EXPECT_NE(svg.find(">bgo-rrt-connect on t3_bidirectional.yaml, run "), std::string::npos) << svg;
+    EXPECT_EQ(svg.find(cli_test::sourceFile("maps")), std::string::npos);
     // One <rect> per obstacle plus its inflated outline, the bounds and the background.
     std::size_t rects = 0;
     for (auto at = svg.find("<rect"); at != std::string::npos; at = svg.find("<rect", at + 1))

@@ -33,6 +33,10 @@ namespace bgonav
         std::string dash;  ///< stroke-dasharray, e.g. "4 3"; empty for a solid line
     };
 
+    /** \brief How a picture's caption names a scenario: its file name, without the folders, so that the
+        picture reads the same wherever the repository or the scenario lives. */
+    std::string scenarioCaptionName(const std::string &scenarioFile);
+
     /** \brief A small SVG canvas in world coordinates (metres, y up). Shapes are drawn in the order they are
         added. Only x and y of 3D points are used (a top view).
 
