@@ -106,7 +106,7 @@ TEST(WarframeMap, BadFilesNameFileAndLine)
     const std::string zeroSize = dir.write("d.3dmap", "voxel 4 0 4\n");
     EXPECT_INPUT_ERROR(loadWarframeMap(zeroSize, 1.0), zeroSize, "voxel", "positive sizes");
     const std::string huge = dir.write("e.3dmap", "voxel 100000 100000 100000\n");
-    EXPECT_INPUT_ERROR(loadWarframeMap(huge, 1.0), huge, "voxel", "at most 2^30");
+    EXPECT_INPUT_ERROR(loadWarframeMap(huge, 1.0), huge, "voxel", "= 1e+15, more than the limit of 1e+08");
     const std::string badLine = dir.write("f.3dmap", "voxel 4 4 4\n1 1 1\n\n2 x 2\n");
     EXPECT_INPUT_ERROR(loadWarframeMap(badLine, 1.0), badLine, "line 4", "(three integers), found '2 x 2'");
     const std::string outside = dir.write("g.3dmap", "voxel 4 4 4\r\n1 1 1\r\n1 4 1\r\n");
@@ -165,9 +165,9 @@ TEST(OctoMapFile, BadFilesNameTheFile)
     std::ostringstream whole;
     whole << in.rdbuf();
     const std::string truncated = dir.write("b.bt", whole.str().substr(0, 3000));
-    // liboctomap's own complaint (printed with fprintf) belongs in the error, not on the terminal.
+    // Our own reader of the node stream finds the truncation before liboctomap sees it, and says nothing else.
     testing::internal::CaptureStderr();
-    EXPECT_INPUT_ERROR(loadOctoMap(truncated), truncated, "data", "Tree size mismatch");
+    EXPECT_INPUT_ERROR(loadOctoMap(truncated), truncated, "data", "truncated");
     EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
     testing::internal::CaptureStderr();
     EXPECT_GT(loadOctoMap(sharedData(kForest)).occupiedCount(), 0u);

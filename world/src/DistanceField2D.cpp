@@ -179,7 +179,16 @@ namespace bgonav
         };
     }  // namespace
 
-    DistanceField2D::DistanceField2D(const World &world, double resolution)
+    double DistanceField2D::sampleCount(const Bounds &bounds, double resolution, std::string *describe)
+    {
+        const double columns = std::max(2.0, std::ceil(bounds.size().x() / resolution - 1e-9));
+        const double rows = std::max(2.0, std::ceil(bounds.size().y() / resolution - 1e-9));
+        if (describe)
+            *describe = formatCount(columns) + " x " + formatCount(rows) + " samples";
+        return columns * rows;
+    }
+
+    DistanceField2D::DistanceField2D(const World &world, double resolution, double maxSamples)
       : resolution_(resolution), inverseResolution_(1.0 / resolution)
     {
         if (world.dimension() != 2)
@@ -187,6 +196,9 @@ namespace bgonav
         if (!(resolution > 0.0) || !std::isfinite(resolution))
             throw std::invalid_argument("DistanceField2D: resolution must be a positive number of metres");
         const Bounds &bounds = world.bounds();
+        std::string samples;
+        const double count = sampleCount(bounds, resolution, &samples);
+        requireWithinLimit("", "resolution", samples, count, maxSamples, "max_cells");
         width_ = std::max(2, int(std::ceil(bounds.size().x() / resolution - 1e-9)));
         height_ = std::max(2, int(std::ceil(bounds.size().y() / resolution - 1e-9)));
         origin_ = bounds.min.head<2>() + Eigen::Vector2d::Constant(0.5 * resolution);

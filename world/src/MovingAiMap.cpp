@@ -64,12 +64,10 @@ namespace bgonav
         bool isTerrain(char c) { return isPassable(c) || c == '@' || c == 'O' || c == 'T' || c == 'W'; }
     }  // namespace
 
-    OccupancyGrid loadMovingAiMap(const std::string &mapFile, double cellSize)
+    OccupancyGrid loadMovingAiMap(const std::string &mapFile, double cellSize, const InputLimits &limits)
     {
-        if (!std::isfinite(cellSize) || !(cellSize > 0.0))
-            throw InputError(mapFile, "cell_size", "must be a positive number of metres, got " +
-                                                       detail::formatNumber(cellSize));
-        const std::vector<std::string> lines = splitLines(detail::readWholeFile(mapFile));
+        detail::requireCellSize(mapFile, "cell_size", cellSize);
+        const std::vector<std::string> lines = splitLines(detail::readWholeFile(mapFile, limits.maxFileBytes));
         if (lines.size() < 4)
             throw InputError(mapFile, "type", "not a Moving AI map: the header (type, height, width, map) is missing");
         headerValue(mapFile, lines[0], "type");
@@ -77,6 +75,16 @@ namespace bgonav
         const int width = headerSize(mapFile, lines[2], "width");
         if (lines[3] != "map")
             throw InputError(mapFile, "map", "expected the line 'map' after the header, found '" + lines[3] + "'");
+        // Sizes first, rows second, memory last: a header may promise what the file does not hold.
+        requireWithinLimit(mapFile, "height", "height x width = " + std::to_string(height) + " x " +
+                                                  std::to_string(width) + " cells",
+                           double(height) * double(width), limits.maxCells, "max_cells");
+        detail::requireExtent(mapFile, "cell_size", "width x cell_size", double(width) * cellSize);
+        detail::requireExtent(mapFile, "cell_size", "height x cell_size", double(height) * cellSize);
+        const std::size_t rowsPresent = lines.size() - 4 - (lines.back().empty() ? 1 : 0);
+        if (rowsPresent < std::size_t(height))
+            throw InputError(mapFile, "map", "expected " + std::to_string(height) + " rows, found " +
+                                                 std::to_string(rowsPresent));
 
         OccupancyGrid grid;
         grid.width = width;

@@ -13,6 +13,7 @@
 
 #include <octomap/OcTree.h>
 
+#include "OctoMapStream.h"
 #include "TextFile.h"
 #include "bgonav/world/VoxelGrid.h"
 
@@ -20,14 +21,14 @@ namespace bgonav
 {
     namespace
     {
-        constexpr std::size_t kMaxVoxels = std::size_t(1) << 30;
         const char *const kBinaryHeader = "# Octomap OcTree binary file";
 
         /** \brief Sends the process's standard error (file descriptor 2) into a temporary file for its lifetime,
             also when the reader throws; text() returns what was written. liboctomap reports both through std::cerr
             and through fprintf(stderr, ...) ("Tree size mismatch" on a truncated file), so redirecting the C++
             stream alone would let the C one through. If the redirection cannot be set up, nothing is captured and
-            standard error is left as it is. */
+            standard error is left as it is. Only used once our own reader has accepted the node stream, so that a
+            sanitizer's or a crash's report, which also goes to standard error, is never swallowed. */
         class StderrCapture
         {
         public:
@@ -78,21 +79,20 @@ namespace bgonav
         };
     }  // namespace
 
-    VoxelGrid loadOctoMap(const std::string &mapFile)
+    VoxelGrid loadOctoMap(const std::string &mapFile, const InputLimits &limits)
     {
-        std::ifstream in(mapFile, std::ios::binary);
-        if (!in)
-            throw InputError(mapFile, "", "cannot open file");
+        const std::string bytes = detail::readWholeFile(mapFile, limits.maxFileBytes);
         // liboctomap only logs a wrong header and keeps going; check it first so the error names the file.
-        std::string first;
-        std::getline(in, first);
+        std::string first = bytes.substr(0, bytes.find('\n'));
         if (!first.empty() && first.back() == '\r')
             first.pop_back();
         if (first.rfind(kBinaryHeader, 0) != 0)
             throw InputError(mapFile, "header",
                              "not an OctoMap binary tree (.bt): expected the first line '" + std::string(kBinaryHeader) +
                                  "', found '" + first.substr(0, 60) + "'");
-        in.seekg(0);
+        const detail::OctoMapHeader header = detail::readOctoMapHeader(mapFile, bytes, limits);
+        detail::checkOctoMapNodes(mapFile, bytes, header);
+        std::istringstream in(bytes);
         octomap::OcTree tree(0.1);
         // liboctomap reports on standard error (even "Reading binary octree type OcTree" on success): keep it
         // for the error message instead of printing it between the tool's own lines.
@@ -133,10 +133,9 @@ namespace bgonav
         grid.nx = int(hi[0] - lo[0]);
         grid.ny = int(hi[1] - lo[1]);
         grid.nz = int(hi[2] - lo[2]);
-        if (double(grid.nx) * double(grid.ny) * double(grid.nz) > double(kMaxVoxels))
-            throw InputError(mapFile, "data", "the known space spans " + std::to_string(grid.nx) + " x " +
-                                                  std::to_string(grid.ny) + " x " + std::to_string(grid.nz) +
-                                                  " voxels, more than 2^30");
+        requireWithinLimit(mapFile, "data", "the known space's " + std::to_string(grid.nx) + " x " +
+                                                std::to_string(grid.ny) + " x " + std::to_string(grid.nz) + " voxels",
+                           double(grid.nx) * double(grid.ny) * double(grid.nz), limits.maxCells, "max_cells");
         grid.resolution = tree.getResolution();
         grid.origin = Eigen::Vector3d(tree.keyToCoord(octomap::key_type(lo[0])),
                                       tree.keyToCoord(octomap::key_type(lo[1])),

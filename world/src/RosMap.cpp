@@ -25,7 +25,10 @@ namespace bgonav
         class PgmReader
         {
         public:
-            PgmReader(std::string file, std::string bytes) : file_(std::move(file)), bytes_(std::move(bytes)) {}
+            PgmReader(std::string file, std::string bytes, double maxCells)
+              : file_(std::move(file)), bytes_(std::move(bytes)), maxCells_(maxCells)
+            {
+            }
 
             GrayImage read()
             {
@@ -39,9 +42,11 @@ namespace bgonav
                 image.maxValue = headerInteger("maxval");
                 if (image.maxValue > 65535)
                     throw InputError(file_, "maxval", "must be at most 65535, got " + std::to_string(image.maxValue));
-                if (std::size_t(image.width) * std::size_t(image.height) > (std::size_t(1) << 28))
-                    throw InputError(file_, "width", "image too large");
+                requireWithinLimit(file_, "width", "width x height = " + std::to_string(image.width) + " x " +
+                                                       std::to_string(image.height) + " pixels",
+                                   double(image.width) * double(image.height), maxCells_, "max_cells");
                 const std::size_t count = std::size_t(image.width) * image.height;
+                requirePixelBytes(binary, count, image.maxValue > 255 ? 2 : 1);
                 image.pixels.resize(count);
                 if (binary)
                     readBinary(image, count);
@@ -51,6 +56,18 @@ namespace bgonav
             }
 
         private:
+            /** \brief The header's pixel count against the bytes left, before the raster is allocated: binary
+                pixels take 1 or 2 bytes each, ASCII ones at least a digit and a separator (the last one none). */
+            void requirePixelBytes(bool binary, std::size_t count, std::size_t bytesPerPixel) const
+            {
+                const std::size_t available = pos_ < bytes_.size() ? bytes_.size() - pos_ : 0;
+                const double needed = binary ? double(count) * double(bytesPerPixel) + 1.0 : 2.0 * double(count) - 1.0;
+                if (double(available) < needed)
+                    throw InputError(file_, "pixels", "truncated: the header promises " + std::to_string(count) +
+                                                          " pixels, the file holds " + std::to_string(available) +
+                                                          " bytes after it");
+            }
+
             void skipSpaceAndComments()
             {
                 while (pos_ < bytes_.size())
@@ -134,16 +151,18 @@ namespace bgonav
             std::string file_;
             std::string bytes_;
             std::size_t pos_{0};
+            double maxCells_;
         };
     }  // namespace
 
-    OccupancyGrid loadRosMap(const std::string &yamlFile)
+    OccupancyGrid loadRosMap(const std::string &yamlFile, const InputLimits &limits)
     {
-        const YAML::Node root = detail::loadYamlFile(yamlFile);
+        const YAML::Node root = detail::loadYamlFile(yamlFile, limits.maxFileBytes);
         detail::YamlFields fields(yamlFile, root);
 
         const std::string image = fields.requiredString("image");
         const double resolution = fields.requiredPositive("resolution");
+        detail::requireCellSize(yamlFile, "resolution", resolution);
         const std::vector<double> origin = fields.requiredNumbers("origin", {3});
         if (std::abs(origin[2]) > 1e-9)
             throw InputError(yamlFile, "origin", "rotated maps (yaw " + detail::formatNumber(origin[2]) +
@@ -161,19 +180,26 @@ namespace bgonav
         std::string bytes;
         try
         {
-            bytes = detail::readWholeFile(imageFile);
+            bytes = detail::readWholeFile(imageFile, limits.maxFileBytes);
         }
-        catch (const InputError &)
+        catch (const InputError &e)
         {
-            throw InputError(yamlFile, "image", "cannot open image '" + imageFile + "'");
+            throw InputError(yamlFile, "image", "cannot read image '" + imageFile + "': " + e.reason());
         }
-        const GrayImage pgm = PgmReader(imageFile, std::move(bytes)).read();
+        const GrayImage pgm = PgmReader(imageFile, std::move(bytes), limits.maxCells).read();
+        for (int a = 0; a < 2; ++a)
+            if (!(std::abs(origin[std::size_t(a)]) <= kMaxCoordinate))
+                throw InputError(yamlFile, "origin", "coordinates must lie within +-" +
+                                                         detail::formatNumber(kMaxCoordinate) + " m");
+        detail::requireExtent(yamlFile, "resolution", "width x resolution", double(pgm.width) * resolution);
+        detail::requireExtent(yamlFile, "resolution", "height x resolution", double(pgm.height) * resolution);
 
         OccupancyGrid grid;
         grid.width = pgm.width;
         grid.height = pgm.height;
         grid.resolution = resolution;
         grid.origin = Eigen::Vector2d(origin[0], origin[1]);
+        grid.imageFile = imageFile;
         grid.occupied.assign(std::size_t(pgm.width) * pgm.height, 0);
         for (int imageRow = 0; imageRow < pgm.height; ++imageRow)
         {

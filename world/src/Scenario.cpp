@@ -68,12 +68,49 @@ namespace bgonav
             return std::sqrt(squared);
         }
 
-        std::string requireFile(const YamlFields &f, const std::string &key)
+        std::string requireFile(const YamlFields &f, const std::string &key, const InputLimits &limits)
         {
             const std::string path = detail::resolveRelative(f.file(), f.requiredString(key));
-            if (!std::ifstream(path))
-                f.fail(f.path(key), "cannot open '" + path + "'");
+            try
+            {
+                detail::requireRegularFile(path, limits.maxFileBytes);
+            }
+            catch (const InputError &e)
+            {
+                f.fail(f.path(key), "cannot read '" + path + "': " + e.reason());
+            }
             return path;
+        }
+
+        /** \brief `limits:` raises (or lowers) the bounds on the work one input may ask for (InputLimits). */
+        InputLimits readLimits(const YamlFields &root)
+        {
+            InputLimits limits;
+            if (!root.has("limits"))
+                return limits;
+            const YamlFields f = root.child("limits");
+            f.rejectUnknownKeys({"max_cells", "max_steps", "max_boxes", "max_file_bytes", "max_turns_per_step"});
+            limits.maxCells = f.optionalPositive("max_cells", limits.maxCells);
+            limits.maxSteps = f.optionalPositive("max_steps", limits.maxSteps);
+            limits.maxBoxes = f.optionalPositive("max_boxes", limits.maxBoxes);
+            limits.maxFileBytes = f.optionalPositive("max_file_bytes", limits.maxFileBytes);
+            limits.maxTurnsPerStep = f.optionalPositive("max_turns_per_step", limits.maxTurnsPerStep);
+            return limits;
+        }
+
+        /** \brief Coordinates within +-kMaxCoordinate and extents of at least kMinLength, so that no distance the
+            planners compute overflows or underflows. */
+        void checkBoundsRange(const YamlFields &f, const Box &b, int dimension, const std::string &field)
+        {
+            for (int i = 0; i < dimension; ++i)
+            {
+                if (!(std::abs(b.min[i]) <= kMaxCoordinate && std::abs(b.max[i]) <= kMaxCoordinate))
+                    f.fail(field, "coordinates must lie within +-" + formatNumber(kMaxCoordinate) + " m, got " +
+                                      formatBox(b, dimension));
+                if (!(b.max[i] - b.min[i] >= kMinLength))
+                    f.fail(field, "every extent must be at least " + formatNumber(kMinLength) + " m, got " +
+                                      formatBox(b, dimension));
+            }
         }
 
         void readMap(const YamlFields &root, Scenario &s)
@@ -86,28 +123,36 @@ namespace bgonav
             if (given != 1)
                 map.fail("map", "expected exactly one of 'ros: FILE.yaml', 'movingai: FILE.map' (2D), "
                                 "'warframe: FILE.3dmap' or 'octomap: FILE.bt' (3D)");
-            auto cellSize = [&] { return map.optionalPositive("cell_size", root.optionalPositive("cell_size", 1.0)); };
+            auto cellSize = [&] {
+                const std::string field = map.has("cell_size") ? map.path("cell_size") : "cell_size";
+                const double c = map.optionalPositive("cell_size", root.optionalPositive("cell_size", 1.0));
+                detail::requireCellSize(root.file(), field, c);
+                return c;
+            };
+            const InputLimits &limits = s.limits;
             if (map.has("ros"))
             {
-                s.mapFile = requireFile(map, "ros");
-                s.grid = loadRosMap(s.mapFile);
+                s.mapFile = requireFile(map, "ros", limits);
+                s.grid = loadRosMap(s.mapFile, limits);
             }
             else if (map.has("movingai"))
             {
-                s.mapFile = requireFile(map, "movingai");
-                s.grid = loadMovingAiMap(s.mapFile, cellSize());
+                const double c = cellSize();
+                s.mapFile = requireFile(map, "movingai", limits);
+                s.grid = loadMovingAiMap(s.mapFile, c, limits);
             }
             else if (map.has("warframe"))
             {
-                s.mapFile = requireFile(map, "warframe");
-                s.voxels = loadWarframeMap(s.mapFile, cellSize());
+                const double c = cellSize();
+                s.mapFile = requireFile(map, "warframe", limits);
+                s.voxels = loadWarframeMap(s.mapFile, c, limits);
             }
             else
             {
                 if (map.has("cell_size"))
                     map.fail(map.path("cell_size"), "an OctoMap sets its own resolution; remove cell_size");
-                s.mapFile = requireFile(map, "octomap");
-                s.voxels = loadOctoMap(s.mapFile);
+                s.mapFile = requireFile(map, "octomap", limits);
+                s.voxels = loadOctoMap(s.mapFile, limits);
             }
             if (s.grid)
             {
@@ -159,18 +204,28 @@ namespace bgonav
 
     World Scenario::makeWorld() const { return World(dimension, bounds, boxes); }
 
+    std::vector<std::string> Scenario::inputFiles() const
+    {
+        std::vector<std::string> files;
+        for (const std::string &f : {file, mapFile, grid ? grid->imageFile : std::string()})
+            if (!f.empty())
+                files.push_back(f);
+        return files;
+    }
+
     Scenario loadScenario(const std::string &file)
     {
         const YamlFields root(file, detail::loadYamlFile(file));
         // One format for every tool: the world's keys and the sections the planners and the simulation read.
         // A misspelt key would otherwise fall back to a default without a word.
         root.rejectUnknownKeys({"bounds", "boxes", "map", "cell_size", "inflation", "uav", "start", "goal", "planner",
-                                "local", "sensor", "sim", "dynamic_obstacles"});
+                                "local", "sensor", "sim", "dynamic_obstacles", "limits"});
         if (root.has("uav"))
             root.child("uav").rejectUnknownKeys(
                 {"radius", "max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel", "brake_decel"});
         Scenario s;
         s.file = file;
+        s.limits = readLimits(root);
 
         const bool hasMap = root.has("map");
         if (hasMap)
@@ -183,6 +238,7 @@ namespace bgonav
                                                              : root.requiredNumbers("bounds", {4});
             s.dimension = v.size() == 4 ? 2 : 3;
             s.bounds = boxFromList(root, v, s.dimension, "bounds");
+            checkBoundsRange(root, s.bounds, s.dimension, "bounds");
         }
         else if (hasMap)
             s.bounds = s.grid ? s.grid->bounds() : s.voxels->bounds();
@@ -195,16 +251,21 @@ namespace bgonav
             if (!list.IsSequence())
                 root.fail("boxes", "expected a list of boxes, each [xmin, ymin, xmax, ymax]" +
                                        std::string(s.dimension == 3 ? " with 6 numbers" : ""));
+            requireWithinLimit(file, "boxes", "boxes listed", double(list.size()), s.limits.maxBoxes, "max_boxes");
             for (std::size_t i = 0; i < list.size(); ++i)
             {
                 const std::string field = "boxes[" + std::to_string(i) + "]";
                 const std::vector<double> v = root.numbers(list[i], field, {std::size_t(2 * s.dimension)});
                 s.boxes.push_back(boxFromList(root, v, s.dimension, field));
+                checkBoundsRange(root, s.boxes.back(), s.dimension, field);
             }
         }
 
         if (!hasMap)
+        {
             s.cellSize = root.optionalPositive("cell_size", 1.0);
+            detail::requireCellSize(file, "cell_size", s.cellSize);
+        }
         if (root.has("uav"))
             s.uavRadius = root.child("uav").optionalNonNegative("radius", s.uavRadius);
         s.inflation = root.optionalNonNegative("inflation", s.cellSize);

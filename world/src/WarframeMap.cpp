@@ -11,9 +11,6 @@ namespace bgonav
 {
     namespace
     {
-        // A grid is one byte per voxel: refuse sizes that would not fit in memory rather than die allocating.
-        constexpr double kMaxVoxels = 1024.0 * 1024.0 * 1024.0;
-
         /** \brief Reads exactly `count` integers from the line, nothing after them. */
         bool readIntegers(const std::string &line, int count, long *out)
         {
@@ -26,12 +23,10 @@ namespace bgonav
         }
     }  // namespace
 
-    VoxelGrid loadWarframeMap(const std::string &mapFile, double cellSize)
+    VoxelGrid loadWarframeMap(const std::string &mapFile, double cellSize, const InputLimits &limits)
     {
-        if (!std::isfinite(cellSize) || !(cellSize > 0.0))
-            throw InputError(mapFile, "cell_size", "must be a positive number of metres, got " +
-                                                       detail::formatNumber(cellSize));
-        std::istringstream text(detail::readWholeFile(mapFile));
+        detail::requireCellSize(mapFile, "cell_size", cellSize);
+        std::istringstream text(detail::readWholeFile(mapFile, limits.maxFileBytes));
         std::string line;
         std::size_t lineNumber = 0;
         auto nextLine = [&]() {
@@ -51,9 +46,15 @@ namespace bgonav
         if (!(header >> word) || word != "voxel" || !readIntegers(line.substr(line.find("voxel") + 5), 3, size))
             throw InputError(mapFile, "voxel", "expected the header line 'voxel X Y Z', found '" + line + "'");
         if (size[0] <= 0 || size[1] <= 0 || size[2] <= 0 || size[0] > 100000 || size[1] > 100000 ||
-            size[2] > 100000 || double(size[0]) * double(size[1]) * double(size[2]) > kMaxVoxels)
-            throw InputError(mapFile, "voxel", "expected three positive sizes of at most 2^30 voxels in all, found '" +
+            size[2] > 100000)
+            throw InputError(mapFile, "voxel", "expected three positive sizes of at most 100000 each, found '" +
                                                    line + "'");
+        // One byte per voxel: the product is checked before the grid is allocated.
+        requireWithinLimit(mapFile, "voxel", "X x Y x Z = " + std::to_string(size[0]) + " x " +
+                                                 std::to_string(size[1]) + " x " + std::to_string(size[2]) + " voxels",
+                           double(size[0]) * double(size[1]) * double(size[2]), limits.maxCells, "max_cells");
+        for (int a = 0; a < 3; ++a)
+            detail::requireExtent(mapFile, "cell_size", "voxels x cell_size", double(size[a]) * cellSize);
 
         VoxelGrid grid;
         grid.nx = int(size[0]);

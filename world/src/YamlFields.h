@@ -5,9 +5,12 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include "TextFile.h"
@@ -15,14 +18,49 @@
 
 namespace bgonav::detail
 {
-    /** \brief Parses file as YAML; its top level must be a mapping. */
-    inline YAML::Node loadYamlFile(const std::string &file)
+    /** \brief Throws InputError naming the second occurrence of a key repeated in one mapping (yaml-cpp keeps
+        both and a lookup silently takes the first). Each node is visited once, also when aliases share it, so
+        that nested aliases ("billion laughs") cost no more than the text. */
+    inline void rejectDuplicateKeys(const std::string &file, const YAML::Node &node, const std::string &path,
+                                    std::set<std::pair<int, int>> &visited)
     {
-        const std::string text = readWholeFile(file);
+        if (!node.IsMap() && !node.IsSequence())
+            return;
+        if (!visited.insert({node.Mark().line, node.Mark().column}).second)
+            return;
+        if (node.IsSequence())
+        {
+            for (std::size_t i = 0; i < node.size(); ++i)
+                rejectDuplicateKeys(file, node[i], path + "[" + std::to_string(i) + "]", visited);
+            return;
+        }
+        std::set<std::string> keys;
+        for (const auto &entry : node)
+        {
+            const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("<complex key>");
+            const std::string field = path.empty() ? key : path + "." + key;
+            if (!keys.insert(key).second)
+                throw InputError(file, field,
+                                 "duplicate key (line " + std::to_string(entry.first.Mark().line + 1) +
+                                     "): each key may appear once in a mapping");
+            rejectDuplicateKeys(file, entry.second, field, visited);
+        }
+    }
+
+    /** \brief Parses file as YAML (a regular file of at most maxBytes); its top level must be a mapping, and no
+        mapping may repeat a key. */
+    inline YAML::Node loadYamlFile(const std::string &file, double maxBytes = InputLimits().maxFileBytes)
+    {
+        const std::string text = readWholeFile(file, maxBytes);
         YAML::Node root;
         try
         {
             root = YAML::Load(text);
+        }
+        catch (const YAML::DeepRecursion &e)
+        {
+            throw InputError(file, "line " + std::to_string(e.mark.line + 1),
+                             "malformed YAML: nested too deeply (yaml-cpp stops at a few hundred levels)");
         }
         catch (const YAML::Exception &e)
         {
@@ -30,6 +68,8 @@ namespace bgonav::detail
         }
         if (!root.IsMap())
             throw InputError(file, "", "expected a YAML mapping (key: value lines) at the top level");
+        std::set<std::pair<int, int>> visited;
+        rejectDuplicateKeys(file, root, "", visited);
         return root;
     }
 

@@ -1,9 +1,11 @@
 #pragma once
 
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "bgonav/world/ClearanceSource.h"
+#include "bgonav/world/InputLimits.h"
 #include "bgonav/world/World.h"
 
 namespace bgonav
@@ -23,8 +25,14 @@ namespace bgonav
     class DistanceField2D : public ClearanceSource
     {
     public:
-        /** \brief world must be 2D; resolution in metres, > 0 (std::invalid_argument otherwise). */
-        DistanceField2D(const World &world, double resolution);
+        /** \brief world must be 2D; resolution in metres, > 0 (std::invalid_argument otherwise). The field's
+            samples (sampleCount()) must not exceed maxSamples: InputError("", "resolution", ...) naming the cost
+            otherwise, before anything is allocated. */
+        DistanceField2D(const World &world, double resolution, double maxSamples = InputLimits().maxCells);
+
+        /** \brief Samples a field over `bounds` at `resolution` holds (columns x rows), in double so that a tiny
+            resolution cannot wrap the count; "columns x rows" describes it for an error message. */
+        static double sampleCount(const Bounds &bounds, double resolution, std::string *describe = nullptr);
 
         double distance(const Eigen::Vector3d &p) const override
         {

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "bgonav/world/Geometry.h"
+#include "bgonav/world/InputLimits.h"
 
 namespace bgonav
 {
@@ -20,6 +21,7 @@ namespace bgonav
         double resolution{1.0};
         Eigen::Vector2d origin{Eigen::Vector2d::Zero()};
         std::vector<std::uint8_t> occupied;  // width*height, row-major from row 0; 1 = occupied
+        std::string imageFile;               ///< the PGM image a ROS map was read from ("" otherwise)
 
         bool isOccupied(int col, int row) const { return occupied[std::size_t(row) * width + col] != 0; }
         /** \brief Centre of cell (col, row) in metres. */
@@ -32,13 +34,16 @@ namespace bgonav
     };
 
     /** \brief ROS map_server YAML (image, resolution, origin, occupied_thresh, free_thresh, negate) with
-        its PGM image (P2 or P5). Unknown cells (between the thresholds) count as occupied. */
-    OccupancyGrid loadRosMap(const std::string &yamlFile);
+        its PGM image (P2 or P5). Unknown cells (between the thresholds) count as occupied. The image's width x height
+        must stay within limits.maxCells, both files within limits.maxFileBytes. */
+    OccupancyGrid loadRosMap(const std::string &yamlFile, const InputLimits &limits = InputLimits());
 
     /** \brief Moving AI .map file; each cell is cell_size metres. Map row 0 is the top row of the file;
         in the grid it becomes the top row too (y grows upward), so Moving AI cell (x, y) is grid cell
-        (x, height-1-y). Passable: '.', 'G', 'S'; everything else is blocked. */
-    OccupancyGrid loadMovingAiMap(const std::string &mapFile, double cellSize);
+        (x, height-1-y). Passable: '.', 'G', 'S'; everything else is blocked. height x width must stay within
+        limits.maxCells, and the header is checked against the rows present before anything is allocated. */
+    OccupancyGrid loadMovingAiMap(const std::string &mapFile, double cellSize,
+                                  const InputLimits &limits = InputLimits());
 
     /** \brief Centre in metres of Moving AI cell (x, y) of a grid made by loadMovingAiMap.
 

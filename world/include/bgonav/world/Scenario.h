@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include "bgonav/world/Geometry.h"
+#include "bgonav/world/InputLimits.h"
 #include "bgonav/world/OccupancyGrid.h"
 #include "bgonav/world/VoxelGrid.h"
 #include "bgonav/world/World.h"
@@ -31,6 +32,11 @@ namespace bgonav
         double uavRadius{0.5};   ///< `uav: {radius}`, default 0.5 m
         double inflation{1.0};   ///< metres added to the radius for planning; default one cell
         double cellSize{1.0};    ///< grid cell (from the map) or `cell_size`, default 1 m
+        InputLimits limits;      ///< `limits:` (defaults otherwise): what the file may cost to load and to run
+
+        /** \brief Every file the scenario was read from: itself, its map and the map's image, if any (a command
+            refuses to write an output onto one of them). */
+        std::vector<std::string> inputFiles() const;
 
         /** \brief Radius the global planner keeps from obstacles: UAV radius plus inflation. */
         double planningRadius() const { return uavRadius + inflation; }
@@ -48,7 +54,8 @@ namespace bgonav
         scenario file. With a map, `bounds` defaults to the grid's rectangle (box), `cell_size` is the map's
         resolution (for Moving AI's 2D and 3D maps: `map.cell_size`, else the top-level `cell_size`, else 1 m)
         and the scenario's dimension is the map's. The top level may hold besides these only the sections other modules read (`planner`,
-        `local`, `sensor`, `sim`, `dynamic_obstacles`), and `uav` only the vehicle's radius and limits: any other
+        `local`, `sensor`, `sim`, `dynamic_obstacles`) and `limits` (InputLimits: `max_cells`, `max_steps`, `max_boxes`,
+        `max_file_bytes`, `max_turns_per_step`), and `uav` only the vehicle's radius and limits: any other
         key is an InputError naming it and the closest known key (a typo must not fall back to a default). Throws InputError naming the file and
         field; also when start or goal is out of bounds or inside an obstacle inflated by
         planningRadius() (touching counts as inside), naming the obstacle. */

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "bgonav/world/Geometry.h"
+#include "bgonav/world/InputLimits.h"
 
 namespace bgonav
 {
@@ -41,14 +42,16 @@ namespace bgonav
         `voxel X Y Z`, then one blocked voxel `x y z` per line; every voxel not listed is free. Voxel (x, y, z)
         of the file is voxel (x, y, z) of the grid (origin 0, cell_size metres each), so its centre is
         ((x, y, z) + 0.5) * cell_size and a `.3dscen` optimum times cell_size is a length in metres.
-        Throws InputError naming the file and the line. */
-    VoxelGrid loadWarframeMap(const std::string &mapFile, double cellSize);
+        X x Y x Z must stay within limits.maxCells. Throws InputError naming the file and the line. */
+    VoxelGrid loadWarframeMap(const std::string &mapFile, double cellSize, const InputLimits &limits = InputLimits());
 
     /** \brief OctoMap binary file (`.bt`): every occupied leaf becomes occupied voxels at the tree's finest
         resolution; free and unknown space are both free (the map is taken as the ground truth of a known
         environment). The grid covers the tree's known leaves, snapped to its voxel keys. Throws InputError
-        naming the file when it is not a readable OctoMap binary tree or holds no leaf. */
-    VoxelGrid loadOctoMap(const std::string &mapFile);
+        naming the file when it is not a readable OctoMap binary tree or holds no leaf. The node stream is walked by
+        our own reader first (depth, node count against the header's `size`, truncation), so that liboctomap only
+        ever sees a well-formed tree; the voxels it spans must stay within limits.maxCells. */
+    VoxelGrid loadOctoMap(const std::string &mapFile, const InputLimits &limits = InputLimits());
 
     /** \brief Merges occupied voxels into few axis-aligned boxes (greedy maximal boxes, the 3D counterpart of
         mergeOccupiedCells): from each occupied voxel not yet covered, the box grown first along x, y or z
