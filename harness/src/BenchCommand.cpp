@@ -15,6 +15,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bgonav/harness/BenchExperiment.h"
+#include "bgonav/harness/BenchSetup.h"
 #include "bgonav/harness/Commands.h"
 #include "bgonav/world/Errors.h"
 
@@ -164,8 +165,7 @@ namespace
         request.timeLimit = options.timeLimit;
         request.memoryLimit = options.memoryLimit;
         request.shard = bgonav::parseShard(options.shard);
-        if (options.seed < 1 || options.seed > 0xffffffffLL)
-            throw bgonav::InputError("", "--seed", "must be between 1 and 4294967295");
+        bgonav::requireSeedRange(options.seed, options.runs, "--seed");
         request.seed = std::uint32_t(options.seed);
         request.simplify = !options.noSimplify;
         request.recordProgress = options.progressProperties == "on";

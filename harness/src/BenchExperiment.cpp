@@ -16,6 +16,7 @@
 
 #include "bgonav/harness/BenchPlanner.h"
 #include "bgonav/harness/BenchSetup.h"
+#include "bgonav/harness/OutputFile.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/world/Errors.h"
 #include "bgonav/world/Scenario.h"
@@ -32,25 +33,6 @@ namespace
             return false;
         value = unsigned(std::stoul(text));
         return true;
-    }
-
-    /** Opens the log for appending (which creates it if needed) and removes it again if it did not exist, so a
-        bad path is reported before the experiment and no empty log is left behind. */
-    void checkWritable(const std::string &file)
-    {
-        if (file.empty())
-            throw bgonav::InputError("", "--log", "a log file name is required");
-        std::error_code ec;
-        const bool existed = std::filesystem::exists(file, ec);
-        if (existed && std::filesystem::is_directory(file, ec))
-            throw bgonav::InputError(file, "--log", "is a directory; expected a file name such as bench.log");
-        {
-            std::ofstream probe(file, std::ios::app);
-            if (!probe)
-                throw bgonav::InputError(file, "--log", "cannot be written (missing folder or no permission)");
-        }
-        if (!existed)
-            std::filesystem::remove(file, ec);
     }
 
     double median(std::vector<double> values)
@@ -164,7 +146,7 @@ void bgonav::validateBenchRequest(const BenchRequest &request)
                              " gets none of the " + std::to_string(request.runs) + " runs");
     if (request.seed == 0 || std::uint64_t(request.seed) + request.runs - 1 > 0xffffffffULL)
         throw InputError("", "--seed", "must be at least 1 and seed + runs - 1 at most 4294967295");
-    checkWritable(request.logFile);
+    requireWritableOutput(request.logFile, "--log");
 }
 
 std::vector<bgonav::BenchPlannerSummary> bgonav::runBench(const BenchRequest &request, const BenchProgressFn &progress)
@@ -173,6 +155,7 @@ std::vector<bgonav::BenchPlannerSummary> bgonav::runBench(const BenchRequest &re
     reseedOmpl(request.seed);  // only for the log's "is the random seed" line; every run reseeds
 
     const Scenario scenario = loadScenario(request.scenarioFile);
+    checkOutputs(scenario.inputFiles(), {{request.logFile, "--log"}});
     const PlannerSettings settings = readPlannerSettings(request.scenarioFile);
     auto world = std::make_shared<const World>(scenario.makeWorld());
     const auto setup = makeScenarioSetup(scenario, world, scenario.planningRadius(), scenario.start, scenario.goal);
@@ -266,12 +249,10 @@ std::vector<bgonav::BenchPlannerSummary> bgonav::runBench(const BenchRequest &re
         throw std::runtime_error("bench: " + failure);
 
     {
-        std::ofstream out(request.logFile);
-        if (!out || !benchmark.saveResultsToStream(out))
+        std::ostringstream log;
+        if (!benchmark.saveResultsToStream(log))
             throw InputError(request.logFile, "--log", "writing the benchmark log failed");
-        out.close();
-        if (!out)
-            throw InputError(request.logFile, "--log", "writing the benchmark log failed");
+        writeOutputFile(request.logFile, log.str(), "--log");
     }
 
     event.kind = BenchProgressEvent::Kind::Done;

@@ -142,8 +142,15 @@ void bgonav::applyPlannerParam(ob::Planner &planner, const std::string &plannerN
 
 void bgonav::requireTimeLimit(double seconds, const std::string &field)
 {
-    if (!(seconds > 0.0) || !std::isfinite(seconds))
-        throw InputError("", field, "must be a positive number of seconds (finite)");
+    if (!(seconds > 0.0) || !(seconds <= kMaxTimeLimit))
+        throw InputError("", field, "must be a positive number of seconds (finite), at most 1e7 s");
+}
+
+void bgonav::requireSeedRange(long long seed, long long runs, const std::string &field)
+{
+    constexpr long long kMaxSeed = 0xffffffffLL;
+    if (runs < 1 || seed < 1 || seed > kMaxSeed || runs - 1 > kMaxSeed - seed)
+        throw InputError("", field, "must be between 1 and 4294967295 for every run (seed + runs - 1 <= 4294967295)");
 }
 
 void bgonav::reseedOmpl(std::uint32_t seed)

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "bgonav/harness/OutputFile.h"
 #include "bgonav/world/Errors.h"
 
 namespace
@@ -106,12 +107,7 @@ nlohmann::json bgonav::planReportJson(const Scenario &scenario, const PlanReques
             {"summary", toJson(summarize(results))}};
 }
 
-void bgonav::writeJsonFile(const std::string &file, const nlohmann::json &document)
+void bgonav::writeJsonFile(const std::string &file, const nlohmann::json &document, const std::string &field)
 {
-    std::ofstream out(file);
-    if (!out)
-        throw InputError(file, "", "cannot open the JSON file for writing");
-    out << document.dump(2) << '\n';
-    if (!out)
-        throw InputError(file, "", "writing the JSON file failed");
+    writeOutputFile(file, document.dump(2) + "\n", field);
 }

@@ -10,6 +10,7 @@
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/harness/Commands.h"
 #include "bgonav/harness/JsonOutput.h"
+#include "bgonav/harness/OutputFile.h"
 #include "bgonav/harness/PlanRunner.h"
 #include "bgonav/harness/SvgWriter.h"
 #include "bgonav/world/Errors.h"
@@ -93,11 +94,12 @@ namespace
         request.params = bgonav::parseParamAssignments(options.params, "--param");
         request.timeLimit = options.timeLimit;
         bgonav::requireTimeLimit(request.timeLimit, "--time-limit");
-        if (options.seed < 1 || options.seed + options.runs - 1 > 0xffffffffLL)
-            throw bgonav::InputError("", "--seed", "must be between 1 and 4294967295 for every run");
+        bgonav::requireSeedRange(options.seed, options.runs, "--seed");
         if (!options.svgFile.empty() && (options.svgRun < 0 || options.svgRun >= options.runs))
             throw bgonav::InputError("", "--svg-run", "must name one of the runs, 0 to " +
                                                           std::to_string(options.runs - 1));
+
+        bgonav::checkOutputs(scenario.inputFiles(), {{options.jsonFile, "--json"}, {options.svgFile, "--svg"}});
 
         const bgonav::PlanRunner runner(scenario);
         std::vector<bgonav::PlanResult> results;
@@ -120,9 +122,10 @@ namespace
                       << " vertices, turn " << format("%.1f", summary.medianTurnDegrees) << " deg";
         std::cout << std::endl;
 
-        if (!options.jsonFile.empty())
+        // Outputs only for a run that succeeded: a failed one leaves existing files as they were.
+        if (summary.solved > 0 && !options.jsonFile.empty())
             bgonav::writeJsonFile(options.jsonFile, bgonav::planReportJson(scenario, request, results));
-        if (!options.svgFile.empty())
+        if (summary.solved > 0 && !options.svgFile.empty())
             writeSvg(options.svgFile, scenario, request, results[std::size_t(options.svgRun)],
                      std::size_t(options.svgRun));
 

@@ -17,6 +17,7 @@
 #include <CLI/CLI.hpp>
 
 #include "bgonav/harness/BenchSetup.h"
+#include "bgonav/harness/OutputFile.h"
 #include "bgonav/harness/Commands.h"
 #include "bgonav/harness/GitDescribe.h"
 #include "bgonav/harness/Reproduce.h"
@@ -76,15 +77,7 @@ namespace bgonav::reproduce
             return buffer;
         }
 
-        void writeText(const std::string &file, const std::string &text)
-        {
-            std::ofstream out(file);
-            if (!out)
-                throw InputError(file, "", "cannot open the file for writing");
-            out << text;
-            if (!out)
-                throw InputError(file, "", "writing failed");
-        }
+        void writeText(const std::string &file, const std::string &text) { writeOutputFile(file, text, "--out"); }
 
         void checkWritable(const fs::path &dir)
         {
@@ -111,8 +104,7 @@ namespace bgonav::reproduce
             throw InputError("", "--runs-dynamic",
                              "expected at least 1 run, got " + std::to_string(options.runsDynamic));
         const long long runs = std::max(options.runsStatic, options.runsDynamic);
-        if (options.seed < 1 || options.seed + runs - 1 > 0xffffffffLL)
-            throw InputError("", "--seed", "must be between 1 and 4294967295 for every run");
+        requireSeedRange(options.seed, runs, "--seed");
         requireTimeLimit(options.timeLimit, "--time-limit");
         for (const Table &t : thesisTables())
             if (!fs::is_regular_file(fs::path(options.mapsDir) / t.mapFile))
@@ -120,6 +112,15 @@ namespace bgonav::reproduce
                                                    "' (run from the repository root or pass --maps DIR)");
         checkWritable(options.outDir);
         checkWritable(fs::path(options.outDir) / "figures");
+        // --out must not be --maps with a file of the same name: refuse before any work.
+        std::vector<std::string> inputs;
+        for (const Table &t : thesisTables())
+            inputs.push_back((fs::path(options.mapsDir) / t.mapFile).string());
+        std::vector<OutputOption> outputs{{(fs::path(options.outDir) / "results.md").string(), "--out"},
+                                          {(fs::path(options.outDir) / "results.json").string(), "--out"}};
+        for (const Table &t : thesisTables())
+            outputs.push_back({(fs::path(options.outDir) / "figures" / t.figure).string(), "--out"});
+        checkOutputs(inputs, outputs);
     }
 
     void reproduceAll(const Options &options, std::ostream &progress)
@@ -136,9 +137,11 @@ namespace bgonav::reproduce
         for (Table &t : tables)
         {
             runTable(t, options, t.simulated ? options.runsDynamic : options.runsStatic, &progress);
-            writeFigure(t, options, (fs::path(options.outDir) / "figures" / t.figure).string());
             progress << t.id << " done in " << t.wallSeconds << " s" << std::endl;
         }
+        // Every output once every table has run: a failed run leaves the files of the last one as they were.
+        for (const Table &t : tables)
+            writeFigure(t, options, (fs::path(options.outDir) / "figures" / t.figure).string());
         info.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         info.loadAfter = firstLine("/proc/loadavg");
         info.cpuSeconds = processCpuSeconds();

@@ -116,6 +116,6 @@ namespace bgonav::reproduce
                             {colour, 3.0, "none"});
             svg.addText(atPixels(svg, 40.0, py), legendText(table, table.rows[i]), 12.5, colour);
         }
-        svg.write(file);
+        svg.write(file, "--out");
     }
 }  // namespace bgonav::reproduce

@@ -12,8 +12,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "bgonav/harness/BenchSetup.h"
 #include "bgonav/harness/Commands.h"
 #include "bgonav/harness/JsonOutput.h"
+#include "bgonav/harness/OutputFile.h"
 #include "bgonav/harness/SimRunner.h"
 #include "bgonav/harness/SvgWriter.h"
 #include "bgonav/world/Errors.h"
@@ -173,11 +175,13 @@ namespace
         request.globalTimeLimit = options.globalTime;
         for (const auto &text : options.sets)
             request.overrides.push_back(bgonav::harness::parseSetting(text));
-        if (options.seed < 1 || options.seed + options.runs - 1 > 0xffffffffLL)
-            throw bgonav::InputError("", "--seed", "must be between 1 and 4294967295 for every run");
+        bgonav::requireSeedRange(options.seed, options.runs, "--seed");
         if (!options.svgFile.empty() && (options.svgRun < 0 || options.svgRun >= options.runs))
             throw bgonav::InputError("", "--svg-run", "must name one of the runs, 0 to " +
                                                           std::to_string(options.runs - 1));
+
+        bgonav::checkOutputs(scenario.scenario.inputFiles(),
+                             {{options.jsonFile, "--json"}, {options.svgFile, "--svg"}});
 
         bgonav::harness::SimRunner runner(std::move(scenario), request);
         std::vector<RunResult> results;

@@ -6,6 +6,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "bgonav/harness/SweptCollision.h"
+#include "bgonav/world/DistanceField2D.h"
+#include "bgonav/world/InputLimits.h"
 #include "bgonav/world/Errors.h"
 
 namespace bgonav::harness
@@ -87,6 +89,23 @@ namespace bgonav::harness
             }
         }
 
+        /** \brief A mover's speed within +-kMaxCoordinate m/s and, going back and forth, turning at most
+            limits.maxTurnsPerStep times within one step: each turn is a point the swept collision test visits. */
+        void checkMoverCost(const Reader &r, const MovingObstacle &o, const std::string &field, double dt,
+                            const InputLimits &limits)
+        {
+            if (o.speed > kMaxCoordinate)
+                throw InputError(r.file, field + ".speed", "expected at most " + formatCount(kMaxCoordinate) +
+                                                               " m/s, got " + formatCount(o.speed));
+            if (o.motion != MovingObstacle::Motion::BackAndForth || o.speed == 0.0)
+                return;
+            const double length = (o.to - o.from).norm();
+            requireWithinLimit(r.file, field + ".speed",
+                               "turns per step = speed x sim.dt / (2 x segment) = " + formatCount(o.speed) + " x " +
+                                   formatCount(dt) + " / (2 x " + formatCount(length) + ")",
+                               o.speed * dt / (2.0 * length), limits.maxTurnsPerStep, "max_turns_per_step");
+        }
+
         MovingObstacle readMover(const Reader &r, const YAML::Node &node, const std::string &field)
         {
             if (!node.IsMap())
@@ -142,8 +161,12 @@ namespace bgonav::harness
             cam.fy = r.positive(node["fy"], f + ".fy");
             const double width = r.positive(node["width"], f + ".width");
             const double height = r.positive(node["height"], f + ".height");
-            if (width != std::floor(width) || height != std::floor(height))
-                throw InputError(r.file, f + ".width", "image size must be whole pixels");
+            // Whole pixels that an int holds with room to spare (the image is a projection window, never allocated).
+            constexpr double kMaxPixels = 1e6;
+            for (const auto &[value, key] : {std::pair<double, const char *>{width, ".width"}, {height, ".height"}})
+                if (value != std::floor(value) || value > kMaxPixels)
+                    throw InputError(r.file, f + key, "expected a whole number of pixels in [1, 1000000], got " +
+                                                          formatCount(value));
             cam.width = int(width);
             cam.height = int(height);
             cam.cx = r.number(node["cx"], f + ".cx");
@@ -212,12 +235,41 @@ namespace bgonav::harness
         }
     }  // namespace
 
+    double SimScenario::clearanceResolution() const
+    {
+        const Eigen::Vector3d extent = scenario.bounds.size();
+        return sim.clearanceResolution > 0.0 ? sim.clearanceResolution : std::max(extent.x(), extent.y()) / 400.0;
+    }
+
     double SimScenario::startHeading() const
     {
         if (scenario.startHeading)
             return *scenario.startHeading;
         return std::atan2(scenario.goal.y() - scenario.start.y(), scenario.goal.x() - scenario.start.x());
     }
+
+    namespace
+    {
+        /** \brief What the `sim:` block asks for, before anything is allocated or looped over: the steps of a run
+            (an explicit time limit over dt; the default limit is checked when a run knows its path length) and
+            the controller's distance field. */
+        void checkSimCost(const Reader &r, const SimScenario &s)
+        {
+            const InputLimits &limits = s.scenario.limits;
+            if (s.sim.timeLimit)
+                requireWithinLimit(r.file, "sim.time_limit",
+                                   "steps = sim.time_limit / sim.dt = " + formatCount(*s.sim.timeLimit) + " / " +
+                                       formatCount(s.sim.dt),
+                                   *s.sim.timeLimit / s.sim.dt, limits.maxSteps, "max_steps");
+            else  // the default limit is at least 30 s
+                requireWithinLimit(r.file, "sim.dt", "steps >= 30 s / sim.dt = 30 / " + formatCount(s.sim.dt),
+                                   30.0 / s.sim.dt, limits.maxSteps, "max_steps");
+            std::string samples;
+            const double count = DistanceField2D::sampleCount(s.scenario.bounds, s.clearanceResolution(), &samples);
+            requireWithinLimit(r.file, s.sim.clearanceResolution > 0.0 ? "sim.clearance_resolution" : "bounds",
+                               "the controller's distance field of " + samples, count, limits.maxCells, "max_cells");
+        }
+    }  // namespace
 
     SimScenario loadSimScenario(const std::string &file)
     {
@@ -277,6 +329,7 @@ namespace bgonav::harness
             if (sim["clearance_resolution"])
                 out.sim.clearanceResolution = r.positive(sim["clearance_resolution"], "sim.clearance_resolution");
         }
+        checkSimCost(r, out);
 
         if (const YAML::Node sensor = root["sensor"])
         {
@@ -296,7 +349,11 @@ namespace bgonav::harness
             if (!movers.IsSequence())
                 throw InputError(file, "dynamic_obstacles", "expected a list");
             for (std::size_t i = 0; i < movers.size(); ++i)
-                out.movers.push_back(readMover(r, movers[i], "dynamic_obstacles[" + std::to_string(i) + "]"));
+            {
+                const std::string field = "dynamic_obstacles[" + std::to_string(i) + "]";
+                out.movers.push_back(readMover(r, movers[i], field));
+                checkMoverCost(r, out.movers.back(), field, out.sim.dt, out.scenario.limits);
+            }
         }
 
         if (const YAML::Node local = root["local"])
@@ -350,7 +407,9 @@ namespace bgonav::harness
         }
         catch (const InputError &e)
         {
-            throw InputError(file, e.field().empty() ? "local" : "local." + e.field(), e.reason());
+            // The controller's dt is the simulation's (set from sim.dt above): blame the key the user wrote.
+            const std::string field = e.field().empty() ? "local" : e.field() == "dt" ? "sim.dt" : "local." + e.field();
+            throw InputError(file, field, e.reason());
         }
         return config;
     }

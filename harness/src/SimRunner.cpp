@@ -18,11 +18,8 @@ namespace bgonav::harness
     {
         config_ = makeLocalConfig(scenario_, request_.local, request_.overrides);
         world_ = std::make_shared<const World>(scenario_.scenario.makeWorld());
-        const Eigen::Vector3d extent = scenario_.scenario.bounds.size();
-        const double resolution = scenario_.sim.clearanceResolution > 0.0
-                                      ? scenario_.sim.clearanceResolution
-                                      : std::max(extent.x(), extent.y()) / 400.0;
-        field_ = std::make_unique<DistanceField2D>(*world_, resolution);
+        const double resolution = scenario_.clearanceResolution();
+        field_ = std::make_unique<DistanceField2D>(*world_, resolution, scenario_.scenario.limits.maxCells);
         // The controller sees the statics through the interpolated field, which can overstate the clearance
         // by up to about one cell: its collision margin must cover that.
         config_.collision_margin = std::max(config_.collision_margin, resolution);

@@ -85,6 +85,12 @@ namespace bgonav::harness
         const Eigen::Vector2d start(scenario_.scenario.start.x(), scenario_.scenario.start.y());
         const double pathLengthForLimit = globalPath.size() >= 2 ? polylineLength(globalPath) : (goal - start).norm();
         const double limit = timeLimit(pathLengthForLimit, limits.max_speed);
+        // The default limit depends on the path and uav.max_speed: its steps are checked here, before the loop
+        // (and before the conversion to long, which a huge quotient would overflow).
+        requireWithinLimit(scenario_.scenario.file, scenario_.sim.timeLimit ? "sim.time_limit" : "uav.max_speed",
+                           "steps = time limit / sim.dt = " + formatCount(limit) + " s / " + formatCount(dt) +
+                               (scenario_.sim.timeLimit ? std::string() : " (time limit = 3 x path / uav.max_speed + 30 s)"),
+                           limit / dt, scenario_.scenario.limits.maxSteps, "max_steps");
         // Whole steps only; the epsilon keeps 30.0 / 0.1 from becoming 299.99.. steps.
         const long maxSteps = long(std::ceil(limit / dt - 1e-9));
 

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <vector>
 
+#include "bgonav/harness/OutputFile.h"
 #include "bgonav/world/Errors.h"
 #include "bgonav/world/Scenario.h"
 
@@ -160,14 +161,9 @@ std::string bgonav::SvgWriter::str() const
     return out.str();
 }
 
-void bgonav::SvgWriter::write(const std::string &file) const
+void bgonav::SvgWriter::write(const std::string &file, const std::string &field) const
 {
-    std::ofstream out(file);
-    if (!out)
-        throw InputError(file, "", "cannot open the SVG file for writing");
-    out << str();
-    if (!out)
-        throw InputError(file, "", "writing the SVG file failed");
+    writeOutputFile(file, str(), field);
 }
 
 namespace

@@ -2,6 +2,8 @@
 // code: 1 for bad input or a failed run, 2 for a usage error; never a crash.
 #include <exception>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -67,6 +69,20 @@ int main(int argc, char **argv)
     catch (const bgonav::InputError &e)
     {
         std::cerr << "bgonav: error: " << oneLine(e.what()) << std::endl;
+        return 1;
+    }
+    catch (const std::bad_alloc &)
+    {
+        // A size the input checks let through still asked for more memory than the machine has.
+        std::cerr << "bgonav: error: out of memory: the input asks for more memory than is available (a map, a "
+                     "planner parameter or a run count too large?)"
+                  << std::endl;
+        return 1;
+    }
+    catch (const std::length_error &)
+    {
+        std::cerr << "bgonav: error: out of memory: the input asks for a container larger than the machine can hold"
+                  << std::endl;
         return 1;
     }
     catch (const std::exception &e)

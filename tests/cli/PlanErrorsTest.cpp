@@ -5,7 +5,6 @@
 #include <string>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include "CliTestSupport.h"
 
@@ -118,7 +117,7 @@ TEST(PlanErrors, UsageErrorsExitWithTwo)
     expectOneLineError(runTool(dir, "plan ok.yaml --runs 0"), {"runs"}, 2);
 }
 
-TEST(PlanErrors, UnreachableGoalReportsNoPathWithinTheTimeLimitAndStillWritesJson)
+TEST(PlanErrors, UnreachableGoalReportsNoPathWithinTheTimeLimitAndWritesNoJson)
 {
     ScratchDir dir;
     // The goal sits in a closed room: four walls around (35, 35).
@@ -137,15 +136,8 @@ boxes:
         const auto run =
             runTool(dir, "plan enclosed.yaml --planner " + planner + " --time-limit 0.2 --runs 2 --json out.json");
         expectOneLineError(run, {"enclosed.yaml", "no path found within the time limit of 200 ms"});
-        const auto report = nlohmann::json::parse(cli_test::readText(dir.file("out.json")));
-        ASSERT_EQ(report.at("runs").size(), 2u);
-        for (const auto &r : report.at("runs"))
-        {
-            EXPECT_FALSE(r.at("solved").get<bool>());
-            EXPECT_TRUE(r.at("path").empty());
-        }
-        EXPECT_EQ(report.at("summary").at("failures").get<int>(), 2);
-        EXPECT_TRUE(report.at("summary").at("median").at("length").is_null());
+        // A failed run writes no output (issue 22: a failure must not replace an earlier report).
+        EXPECT_FALSE(std::filesystem::exists(dir.file("out.json")));
     }
 }
 

@@ -45,7 +45,15 @@ namespace bgonav
         order in which they are created. */
     void reseedOmpl(std::uint32_t seed);
 
-    /** \brief Throws InputError("", field, "must be a positive number of seconds (finite)") unless seconds is
-        finite and > 0: the one check of every per-run time limit (plan, sim, bench, reproduce). */
+    /** \brief Longest time limit a run may have: OMPL's deadline is now() plus the limit in nanoseconds of a 64-bit
+        clock, which wraps beyond about 7e9 s, and a wrapped deadline stops the planner at once. */
+    constexpr double kMaxTimeLimit = 1e7;
+
+    /** \brief Throws InputError("", field, "must be a positive number of seconds ...") unless seconds is finite,
+        > 0 and at most kMaxTimeLimit: the one check of every per-run time limit (plan, sim, bench, reproduce). */
     void requireTimeLimit(double seconds, const std::string &field);
+
+    /** \brief Throws InputError("", field, ...) unless every seed seed, seed + 1, ..., seed + runs - 1 lies in
+        [1, 4294967295] (OMPL's seeds are 32 bits, 0 is refused); checked without overflowing for any seed. */
+    void requireSeedRange(long long seed, long long runs, const std::string &field);
 }  // namespace bgonav

@@ -30,6 +30,7 @@ namespace bgonav
     nlohmann::json planReportJson(const Scenario &scenario, const PlanRequest &request,
                                   const std::vector<PlanResult> &results);
 
-    /** \brief Writes the document, indented; throws InputError naming the file when it cannot be written. */
-    void writeJsonFile(const std::string &file, const nlohmann::json &document);
+    /** \brief Writes the document, indented, through writeOutputFile (temporary file, then rename); throws
+        InputError naming the file and `field` when it cannot be written. */
+    void writeJsonFile(const std::string &file, const nlohmann::json &document, const std::string &field = "--json");
 }  // namespace bgonav

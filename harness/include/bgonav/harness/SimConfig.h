@@ -47,6 +47,9 @@ namespace bgonav::harness
         std::vector<LocalSetting> localSettings;
 
         double startHeading() const;  ///< scenario start heading, or toward the goal
+        /** \brief The controller's distance-field resolution: sim.clearance_resolution, else the bounds' largest
+            extent / 400. */
+        double clearanceResolution() const;
     };
 
     /** \brief Reads and checks a scenario file. Throws InputError naming the file and the field: zero or

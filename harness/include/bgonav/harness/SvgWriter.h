@@ -71,8 +71,9 @@ namespace bgonav
         double pixelsPerMetre() const { return scale_; }
 
         std::string str() const;
-        /** \brief Writes str() to file; throws InputError naming the file when it cannot be written. */
-        void write(const std::string &file) const;
+        /** \brief Writes str() to file through writeOutputFile (temporary file, then rename); throws InputError
+            naming the file and `field` (the option that named it) when it cannot be written. */
+        void write(const std::string &file, const std::string &field = "--svg") const;
 
     private:
         std::string styleAttributes(const SvgStyle &style) const;

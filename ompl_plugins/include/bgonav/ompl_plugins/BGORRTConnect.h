@@ -1,6 +1,7 @@
 #pragma once
 
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -108,7 +109,14 @@ namespace bgonav
 
         /** \brief Neighbours per explored state in the graph searched after the trees connect (0 = off: the
             path is the trees' own, as in the thesis). See shortestExploredPath(). */
-        void setGraphNeighbors(unsigned int k) { graphNeighbors_ = k; }
+        /** \brief k of the explored graph, at most 100000 (std::invalid_argument otherwise): the k-nearest query
+            reserves k entries, and no tree query needs more. */
+        void setGraphNeighbors(unsigned int k)
+        {
+            if (k > 100000)
+                throw std::invalid_argument("graph_neighbors must be at most 100000, got " + std::to_string(k));
+            graphNeighbors_ = k;
+        }
         unsigned int getGraphNeighbors() const { return graphNeighbors_; }
         /** \brief With graph_neighbors > 0: after the first connection, keep growing both trees (and connecting
             them) until they hold explore_factor times the states they held then, so that the graph search has
