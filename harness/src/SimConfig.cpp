@@ -8,121 +8,64 @@
 #include "bgonav/harness/SweptCollision.h"
 #include "bgonav/world/DistanceField2D.h"
 #include "bgonav/world/InputLimits.h"
+#include "bgonav/world/ScenarioReader.h"
+#include "bgonav/world/YamlFields.h"
 #include "bgonav/world/Errors.h"
 
 namespace bgonav::harness
 {
     namespace
     {
-        struct Reader
+        Eigen::Vector2d pair(const YamlFields &r, const YAML::Node &node, const std::string &field)
         {
-            std::string file;
+            const std::vector<double> v = r.numbers(node, field, {2});
+            return {v[0], v[1]};
+        }
 
-            double number(const YAML::Node &node, const std::string &field) const
-            {
-                double value = 0.0;
-                try
-                {
-                    value = node.as<double>();
-                }
-                catch (const YAML::Exception &)
-                {
-                    throw InputError(file, field, "expected a number");
-                }
-                if (!std::isfinite(value))
-                    throw InputError(file, field, "expected a finite number");
-                return value;
-            }
-
-            double positive(const YAML::Node &node, const std::string &field) const
-            {
-                const double value = number(node, field);
-                if (!(value > 0.0))
-                    throw InputError(file, field, "expected a number > 0, got " + text(node));
-                return value;
-            }
-
-            double nonNegative(const YAML::Node &node, const std::string &field) const
-            {
-                const double value = number(node, field);
-                if (value < 0.0)
-                    throw InputError(file, field, "expected a number >= 0, got " + text(node));
-                return value;
-            }
-
-            bool boolean(const YAML::Node &node, const std::string &field) const
-            {
-                try
-                {
-                    return node.as<bool>();
-                }
-                catch (const YAML::Exception &)
-                {
-                    throw InputError(file, field, "expected true or false");
-                }
-            }
-
-            Eigen::Vector2d pair(const YAML::Node &node, const std::string &field) const
-            {
-                if (!node.IsSequence() || node.size() != 2)
-                    throw InputError(file, field, "expected [x, y]");
-                return {number(node[0], field + "[0]"), number(node[1], field + "[1]")};
-            }
-
-            std::string text(const YAML::Node &node) const
-            {
-                if (node.IsScalar())
-                    return node.Scalar();
-                std::ostringstream s;
-                s << node;
-                return s.str();
-            }
-        };
-
-        void rejectUnknown(const Reader &r, const YAML::Node &block, const std::string &name,
+        void rejectUnknown(const YamlFields &r, const YAML::Node &block, const std::string &name,
                            std::initializer_list<const char *> known)
         {
             for (const auto &kv : block)
             {
-                const std::string key = kv.first.as<std::string>();
-                requireKnownKey(r.file, name + "." + key, key, known);
+                const std::string key = YamlFields::text(kv.first);
+                requireKnownKey(r.file(), name + "." + key, key, known);
             }
         }
 
         /** \brief A mover's speed within +-kMaxCoordinate m/s and, going back and forth, turning at most
             limits.maxTurnsPerStep times within one step: each turn is a point the swept collision test visits. */
-        void checkMoverCost(const Reader &r, const MovingObstacle &o, const std::string &field, double dt,
+        void checkMoverCost(const YamlFields &r, const MovingObstacle &o, const std::string &field, double dt,
                             const InputLimits &limits)
         {
             if (o.speed > kMaxCoordinate)
-                throw InputError(r.file, field + ".speed", "expected at most " + formatCount(kMaxCoordinate) +
+                throw InputError(r.file(), field + ".speed", "expected at most " + formatCount(kMaxCoordinate) +
                                                                " m/s, got " + formatCount(o.speed));
             if (o.motion != MovingObstacle::Motion::BackAndForth || o.speed == 0.0)
                 return;
             const double length = (o.to - o.from).norm();
-            requireWithinLimit(r.file, field + ".speed",
+            requireWithinLimit(r.file(), field + ".speed",
                                "turns per step = speed x sim.dt / (2 x segment) = " + formatCount(o.speed) + " x " +
                                    formatCount(dt) + " / (2 x " + formatCount(length) + ")",
                                o.speed * dt / (2.0 * length), limits.maxTurnsPerStep, "max_turns_per_step");
         }
 
-        MovingObstacle readMover(const Reader &r, const YAML::Node &node, const std::string &field)
+        MovingObstacle readMover(const YamlFields &r, const YAML::Node &node, const std::string &field)
         {
             if (!node.IsMap())
-                throw InputError(r.file, field, "expected a map {size, from, to, speed, phase} or {size, from, heading, speed}");
+                throw InputError(r.file(), field, "expected a map {size, from, to, speed, phase} or {size, from, heading, speed}");
             rejectUnknown(r, node, field, {"size", "from", "to", "speed", "phase", "heading"});
             MovingObstacle o;
             if (!node["size"])
-                throw InputError(r.file, field + ".size", "missing");
-            o.size = r.pair(node["size"], field + ".size");
+                throw InputError(r.file(), field + ".size", "missing");
+            o.size = pair(r, node["size"], field + ".size");
             if (!(o.size.x() > 0.0 && o.size.y() > 0.0))
-                throw InputError(r.file, field + ".size", "both extents must be > 0");
+                throw InputError(r.file(), field + ".size", "both extents must be > 0");
             if (!node["from"])
-                throw InputError(r.file, field + ".from", "missing");
-            o.from = r.pair(node["from"], field + ".from");
+                throw InputError(r.file(), field + ".from", "missing");
+            o.from = pair(r, node["from"], field + ".from");
             o.speed = node["speed"] ? r.nonNegative(node["speed"], field + ".speed") : 0.0;
             if (node["to"] && node["heading"])
-                throw InputError(r.file, field, "give either `to` (back and forth) or `heading` (constant heading)");
+                throw InputError(r.file(), field, "give either `to` (back and forth) or `heading` (constant heading)");
             if (node["heading"])
             {
                 o.motion = MovingObstacle::Motion::ConstantHeading;
@@ -131,32 +74,32 @@ namespace bgonav::harness
             }
             else
             {
-                o.to = node["to"] ? r.pair(node["to"], field + ".to") : o.from;
+                o.to = node["to"] ? pair(r, node["to"], field + ".to") : o.from;
                 if (o.speed > 0.0 && (o.to - o.from).norm() == 0.0)
-                    throw InputError(r.file, field + ".to",
+                    throw InputError(r.file(), field + ".to",
                                      "segment of zero length with a speed > 0 (give a distinct `to`, or speed 0)");
             }
             if (node["phase"])
             {
                 o.phase = r.number(node["phase"], field + ".phase");
                 if (o.phase < 0.0 || o.phase >= 1.0)
-                    throw InputError(r.file, field + ".phase", "expected a fraction of the cycle in [0, 1)");
+                    throw InputError(r.file(), field + ".phase", "expected a fraction of the cycle in [0, 1)");
             }
             return o;
         }
 
-        PinholeCamera readCamera(const Reader &r, const YAML::Node &node, SensorConfig &sensor)
+        PinholeCamera readCamera(const YamlFields &r, const YAML::Node &node, SensorConfig &sensor)
         {
             const std::string f = "sensor.camera";
             if (!node.IsMap())
-                throw InputError(r.file, f, "expected a map {fx, fy, cx, cy, width, height, ...}");
+                throw InputError(r.file(), f, "expected a map {fx, fy, cx, cy, width, height, ...}");
             rejectUnknown(r, node, f,
                           {"fx", "fy", "cx", "cy", "width", "height", "noise_px", "offset", "pitch_deg",
                            "flight_height", "obstacle_height"});
             PinholeCamera cam;
             for (const char *k : {"fx", "fy", "cx", "cy", "width", "height"})
                 if (!node[k])
-                    throw InputError(r.file, f + "." + k, "missing");
+                    throw InputError(r.file(), f + "." + k, "missing");
             cam.fx = r.positive(node["fx"], f + ".fx");
             cam.fy = r.positive(node["fy"], f + ".fy");
             const double width = r.positive(node["width"], f + ".width");
@@ -165,7 +108,7 @@ namespace bgonav::harness
             constexpr double kMaxPixels = 1e6;
             for (const auto &[value, key] : {std::pair<double, const char *>{width, ".width"}, {height, ".height"}})
                 if (value != std::floor(value) || value > kMaxPixels)
-                    throw InputError(r.file, f + key, "expected a whole number of pixels in [1, 1000000], got " +
+                    throw InputError(r.file(), f + key, "expected a whole number of pixels in [1, 1000000], got " +
                                                           formatCount(value));
             cam.width = int(width);
             cam.height = int(height);
@@ -177,7 +120,7 @@ namespace bgonav::harness
             {
                 const YAML::Node o = node["offset"];
                 if (!o.IsSequence() || o.size() != 3)
-                    throw InputError(r.file, f + ".offset", "expected [x, y, z] in the body frame");
+                    throw InputError(r.file(), f + ".offset", "expected [x, y, z] in the body frame");
                 cam.offset = {r.number(o[0], f + ".offset"), r.number(o[1], f + ".offset"),
                               r.number(o[2], f + ".offset")};
             }
@@ -185,7 +128,7 @@ namespace bgonav::harness
             {
                 const double pitch = r.number(node["pitch_deg"], f + ".pitch_deg");
                 if (std::abs(pitch) >= 90.0)
-                    throw InputError(r.file, f + ".pitch_deg", "expected a tilt in (-90, 90) degrees");
+                    throw InputError(r.file(), f + ".pitch_deg", "expected a tilt in (-90, 90) degrees");
                 cam.pitch = pitch * M_PI / 180.0;
             }
             if (node["flight_height"])
@@ -195,17 +138,17 @@ namespace bgonav::harness
             return cam;
         }
 
-        std::vector<LocalSetting> readSettings(const Reader &r, const YAML::Node &block, const std::string &name,
+        std::vector<LocalSetting> readSettings(const YamlFields &r, const YAML::Node &block, const std::string &name,
                                                std::string *preset)
         {
             std::vector<LocalSetting> out;
             if (!block.IsMap())
-                throw InputError(r.file, name, "expected a map of key: value");
+                throw InputError(r.file(), name, "expected a map of key: value");
             for (const auto &kv : block)
             {
-                const std::string key = kv.first.as<std::string>();
+                const std::string key = YamlFields::text(kv.first);
                 if (!kv.second.IsScalar())
-                    throw InputError(r.file, name + "." + key, "expected a scalar value");
+                    throw InputError(r.file(), name + "." + key, "expected a scalar value");
                 if (preset && key == "preset")
                     *preset = kv.second.Scalar();
                 else
@@ -253,28 +196,30 @@ namespace bgonav::harness
         /** \brief What the `sim:` block asks for, before anything is allocated or looped over: the steps of a run
             (an explicit time limit over dt; the default limit is checked when a run knows its path length) and
             the controller's distance field. */
-        void checkSimCost(const Reader &r, const SimScenario &s)
+        void checkSimCost(const YamlFields &r, const SimScenario &s)
         {
             const InputLimits &limits = s.scenario.limits;
             if (s.sim.timeLimit)
-                requireWithinLimit(r.file, "sim.time_limit",
+                requireWithinLimit(r.file(), "sim.time_limit",
                                    "steps = sim.time_limit / sim.dt = " + formatCount(*s.sim.timeLimit) + " / " +
                                        formatCount(s.sim.dt),
                                    *s.sim.timeLimit / s.sim.dt, limits.maxSteps, "max_steps");
             else  // the default limit is at least 30 s
-                requireWithinLimit(r.file, "sim.dt", "steps >= 30 s / sim.dt = 30 / " + formatCount(s.sim.dt),
+                requireWithinLimit(r.file(), "sim.dt", "steps >= 30 s / sim.dt = 30 / " + formatCount(s.sim.dt),
                                    30.0 / s.sim.dt, limits.maxSteps, "max_steps");
             std::string samples;
             const double count = DistanceField2D::sampleCount(s.scenario.bounds, s.clearanceResolution(), &samples);
-            requireWithinLimit(r.file, s.sim.clearanceResolution > 0.0 ? "sim.clearance_resolution" : "bounds",
+            requireWithinLimit(r.file(), s.sim.clearanceResolution > 0.0 ? "sim.clearance_resolution" : "bounds",
                                "the controller's distance field of " + samples, count, limits.maxCells, "max_cells");
         }
     }  // namespace
 
     SimScenario loadSimScenario(const std::string &file)
     {
+        // Parsed once: the world reads its keys, the sections below come from the same document.
+        const YamlFields r(file, loadYamlFile(file));
         SimScenario out;
-        out.scenario = loadScenario(file);
+        out.scenario = loadScenario(r);
         if (out.scenario.dimension != 2 && out.scenario.voxels)
             throw InputError(file, "map",
                              "the simulation flies in the plane, but this scenario's map is 3D ('" +
@@ -283,18 +228,8 @@ namespace bgonav::harness
             throw InputError(file, "bounds",
                              "the simulation flies in the plane, but this scenario is 3D (6 numbers); give "
                              "[xmin, ymin, xmax, ymax] (the global planners take 3D scenarios: bgonav plan)");
-        YAML::Node root;
-        try
-        {
-            root = YAML::LoadFile(file);
-        }
-        catch (const YAML::Exception &e)
-        {
-            throw InputError(file, "", std::string("cannot read YAML: ") + e.what());
-        }
-        const Reader r{file};
 
-        if (const YAML::Node uav = root["uav"])
+        if (const YAML::Node uav = r.node("uav"))
         {
             if (!uav.IsMap())
                 throw InputError(file, "uav", "expected a map");
@@ -304,12 +239,12 @@ namespace bgonav::harness
                     const std::string field = std::string("uav.") + key;
                     const double value = r.number(uav[key], field);
                     if (value < 0.0 || (value == 0.0 && std::string(key) != "radius" && std::string(key) != "brake_decel"))
-                        throw InputError(file, field, std::string("expected a limit > 0, got ") + r.text(uav[key]));
-                    out.uavSettings.emplace_back(key, r.text(uav[key]));
+                        throw InputError(file, field, std::string("expected a limit > 0, got ") + YamlFields::text(uav[key]));
+                    out.uavSettings.emplace_back(key, YamlFields::text(uav[key]));
                 }
         }
 
-        if (const YAML::Node sim = root["sim"])
+        if (const YAML::Node sim = r.node("sim"))
         {
             if (!sim.IsMap())
                 throw InputError(file, "sim", "expected a map");
@@ -331,7 +266,7 @@ namespace bgonav::harness
         }
         checkSimCost(r, out);
 
-        if (const YAML::Node sensor = root["sensor"])
+        if (const YAML::Node sensor = r.node("sensor"))
         {
             if (!sensor.IsMap())
                 throw InputError(file, "sensor", "expected a map {range, camera}");
@@ -344,7 +279,7 @@ namespace bgonav::harness
                 out.sensor.camera = readCamera(r, sensor["camera"], out.sensor);
         }
 
-        if (const YAML::Node movers = root["dynamic_obstacles"])
+        if (const YAML::Node movers = r.node("dynamic_obstacles"))
         {
             if (!movers.IsSequence())
                 throw InputError(file, "dynamic_obstacles", "expected a list");
@@ -356,7 +291,7 @@ namespace bgonav::harness
             }
         }
 
-        if (const YAML::Node local = root["local"])
+        if (const YAML::Node local = r.node("local"))
             out.localSettings = readSettings(r, local, "local", &out.preset);
 
         // The start must not lie on a mover's track: whatever the phase, the run would begin in contact.

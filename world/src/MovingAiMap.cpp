@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-#include "TextFile.h"
+#include "bgonav/world/TextFile.h"
 #include "bgonav/world/OccupancyGrid.h"
 
 namespace bgonav

@@ -14,7 +14,7 @@
 #include <octomap/OcTree.h>
 
 #include "OctoMapStream.h"
-#include "TextFile.h"
+#include "bgonav/world/TextFile.h"
 #include "bgonav/world/VoxelGrid.h"
 
 namespace bgonav

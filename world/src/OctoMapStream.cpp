@@ -4,7 +4,7 @@
 #include <sstream>
 #include <vector>
 
-#include "TextFile.h"
+#include "bgonav/world/TextFile.h"
 #include "bgonav/world/Errors.h"
 
 namespace bgonav::detail

@@ -5,8 +5,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "TextFile.h"
-#include "YamlFields.h"
+#include "bgonav/world/TextFile.h"
+#include "bgonav/world/YamlFields.h"
 #include "bgonav/world/OccupancyGrid.h"
 
 namespace bgonav
@@ -157,8 +157,8 @@ namespace bgonav
 
     OccupancyGrid loadRosMap(const std::string &yamlFile, const InputLimits &limits)
     {
-        const YAML::Node root = detail::loadYamlFile(yamlFile, limits.maxFileBytes);
-        detail::YamlFields fields(yamlFile, root);
+        const YAML::Node root = loadYamlFile(yamlFile, limits.maxFileBytes);
+        YamlFields fields(yamlFile, root);
 
         const std::string image = fields.requiredString("image");
         const double resolution = fields.requiredPositive("resolution");

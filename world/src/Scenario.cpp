@@ -6,16 +6,16 @@
 #include <iterator>
 #include <string>
 
-#include "TextFile.h"
-#include "YamlFields.h"
+#include "bgonav/world/TextFile.h"
+#include "bgonav/world/YamlFields.h"
 #include "bgonav/world/Errors.h"
+#include "bgonav/world/ScenarioReader.h"
 
 namespace bgonav
 {
     namespace
     {
         using detail::formatNumber;
-        using detail::YamlFields;
 
         std::string formatPoint(const Eigen::Vector3d &p, int dimension)
         {
@@ -213,9 +213,11 @@ namespace bgonav
         return files;
     }
 
-    Scenario loadScenario(const std::string &file)
+    Scenario loadScenario(const std::string &file) { return loadScenario(YamlFields(file, loadYamlFile(file))); }
+
+    Scenario loadScenario(const YamlFields &root)
     {
-        const YamlFields root(file, detail::loadYamlFile(file));
+        const std::string &file = root.file();
         // One format for every tool: the world's keys and the sections the planners and the simulation read.
         // A misspelt key would otherwise fall back to a default without a word.
         root.rejectUnknownKeys({"bounds", "boxes", "map", "cell_size", "inflation", "uav", "start", "goal", "planner",

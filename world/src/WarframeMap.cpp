@@ -4,7 +4,7 @@
 #include <sstream>
 #include <string>
 
-#include "TextFile.h"
+#include "bgonav/world/TextFile.h"
 #include "bgonav/world/VoxelGrid.h"
 
 namespace bgonav

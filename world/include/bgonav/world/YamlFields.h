@@ -1,11 +1,15 @@
 #pragma once
 
-// Private helpers: typed, validated access to YAML fields, every failure an InputError naming the
-// file and the full field path (e.g. "uav.radius", "boxes[3]").
+// The one reader of every YAML file of the project (scenarios, ROS maps): typed, validated access to fields, every
+// failure an InputError naming the file and the full field path (e.g. "uav.radius", "boxes[3]"). A scenario is
+// parsed once (loadYamlFile: size cap, duplicate keys, nesting); the world reads its keys (loadScenario) and hands
+// the same YamlFields on to the harness, which reads the sections it owns (`sim`, `sensor`, `local`,
+// `dynamic_obstacles`, the UAV's limits) through the same checks.
 
 #include <cmath>
 #include <initializer_list>
 #include <set>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,10 +17,10 @@
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
-#include "TextFile.h"
+#include "bgonav/world/TextFile.h"
 #include "bgonav/world/Errors.h"
 
-namespace bgonav::detail
+namespace bgonav
 {
     /** \brief Throws InputError naming the second occurrence of a key repeated in one mapping (yaml-cpp keeps
         both and a lookup silently takes the first). Each node is visited once, also when aliases share it, so
@@ -51,7 +55,7 @@ namespace bgonav::detail
         mapping may repeat a key. */
     inline YAML::Node loadYamlFile(const std::string &file, double maxBytes = InputLimits().maxFileBytes)
     {
-        const std::string text = readWholeFile(file, maxBytes);
+        const std::string text = detail::readWholeFile(file, maxBytes);
         YAML::Node root;
         try
         {
@@ -109,6 +113,40 @@ namespace bgonav::detail
             return value;
         }
 
+        double positive(const YAML::Node &n, const std::string &field) const
+        {
+            const double v = number(n, field);
+            if (!(v > 0.0))
+                fail(field, "must be positive, got " + detail::formatNumber(v));
+            return v;
+        }
+
+        double nonNegative(const YAML::Node &n, const std::string &field) const
+        {
+            const double v = number(n, field);
+            if (v < 0.0)
+                fail(field, "must not be negative, got " + detail::formatNumber(v));
+            return v;
+        }
+
+        bool boolean(const YAML::Node &n, const std::string &field) const
+        {
+            bool b = false;
+            if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b))
+                fail(field, "expected true or false");
+            return b;
+        }
+
+        /** \brief The node as the user wrote it (a scalar's text, else its YAML), for messages. */
+        static std::string text(const YAML::Node &n)
+        {
+            if (n.IsScalar())
+                return n.Scalar();
+            std::ostringstream s;
+            s << n;
+            return s.str();
+        }
+
         double requiredNumber(const std::string &key) const
         {
             if (!has(key))
@@ -120,7 +158,7 @@ namespace bgonav::detail
         {
             const double v = requiredNumber(key);
             if (!(v > 0.0))
-                fail(path(key), "must be positive, got " + formatNumber(v));
+                fail(path(key), "must be positive, got " + detail::formatNumber(v));
             return v;
         }
 
@@ -130,7 +168,7 @@ namespace bgonav::detail
                 return fallback;
             const double v = number(node_[key], path(key));
             if (v < 0.0)
-                fail(path(key), "must not be negative, got " + formatNumber(v));
+                fail(path(key), "must not be negative, got " + detail::formatNumber(v));
             return v;
         }
 
@@ -140,7 +178,7 @@ namespace bgonav::detail
                 return fallback;
             const double v = number(node_[key], path(key));
             if (!(v > 0.0))
-                fail(path(key), "must be positive, got " + formatNumber(v));
+                fail(path(key), "must be positive, got " + detail::formatNumber(v));
             return v;
         }
 
@@ -150,8 +188,8 @@ namespace bgonav::detail
                 return fallback;
             const double v = number(node_[key], path(key));
             if (v < lo || v > hi)
-                fail(path(key), "must lie in [" + formatNumber(lo) + ", " + formatNumber(hi) + "], got " +
-                                    formatNumber(v));
+                fail(path(key), "must lie in [" + detail::formatNumber(lo) + ", " + detail::formatNumber(hi) + "], got " +
+                                    detail::formatNumber(v));
             return v;
         }
 
@@ -237,4 +275,4 @@ namespace bgonav::detail
         YAML::Node node_;
         std::string prefix_;
     };
-}  // namespace bgonav::detail
+}  // namespace bgonav
