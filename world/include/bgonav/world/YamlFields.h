@@ -1,28 +1,70 @@
 #pragma once
 
-// Private helpers: typed, validated access to YAML fields, every failure an InputError naming the
-// file and the full field path (e.g. "uav.radius", "boxes[3]").
+// The one reader of every YAML file of the project (scenarios, ROS maps): typed, validated access to fields, every
+// failure an InputError naming the file and the full field path (e.g. "uav.radius", "boxes[3]"). A scenario is
+// parsed once (loadYamlFile: size cap, duplicate keys, nesting); the world reads its keys (loadScenario) and hands
+// the same YamlFields on to the harness, which reads the sections it owns (`sim`, `sensor`, `local`,
+// `dynamic_obstacles`, the UAV's limits) through the same checks.
 
 #include <cmath>
 #include <initializer_list>
+#include <set>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
-#include "TextFile.h"
+#include "bgonav/world/TextFile.h"
 #include "bgonav/world/Errors.h"
 
-namespace bgonav::detail
+namespace bgonav
 {
-    /** \brief Parses file as YAML; its top level must be a mapping. */
-    inline YAML::Node loadYamlFile(const std::string &file)
+    /** \brief Throws InputError naming the second occurrence of a key repeated in one mapping (yaml-cpp keeps
+        both and a lookup silently takes the first). Each node is visited once, also when aliases share it, so
+        that nested aliases ("billion laughs") cost no more than the text. */
+    inline void rejectDuplicateKeys(const std::string &file, const YAML::Node &node, const std::string &path,
+                                    std::set<std::pair<int, int>> &visited)
     {
-        const std::string text = readWholeFile(file);
+        if (!node.IsMap() && !node.IsSequence())
+            return;
+        if (!visited.insert({node.Mark().line, node.Mark().column}).second)
+            return;
+        if (node.IsSequence())
+        {
+            for (std::size_t i = 0; i < node.size(); ++i)
+                rejectDuplicateKeys(file, node[i], path + "[" + std::to_string(i) + "]", visited);
+            return;
+        }
+        std::set<std::string> keys;
+        for (const auto &entry : node)
+        {
+            const std::string key = entry.first.IsScalar() ? entry.first.Scalar() : std::string("<complex key>");
+            const std::string field = path.empty() ? key : path + "." + key;
+            if (!keys.insert(key).second)
+                throw InputError(file, field,
+                                 "duplicate key (line " + std::to_string(entry.first.Mark().line + 1) +
+                                     "): each key may appear once in a mapping");
+            rejectDuplicateKeys(file, entry.second, field, visited);
+        }
+    }
+
+    /** \brief Parses file as YAML (a regular file of at most maxBytes); its top level must be a mapping, and no
+        mapping may repeat a key. */
+    inline YAML::Node loadYamlFile(const std::string &file, double maxBytes = InputLimits().maxFileBytes)
+    {
+        const std::string text = detail::readWholeFile(file, maxBytes);
         YAML::Node root;
         try
         {
             root = YAML::Load(text);
+        }
+        catch (const YAML::DeepRecursion &e)
+        {
+            throw InputError(file, "line " + std::to_string(e.mark.line + 1),
+                             "malformed YAML: nested too deeply (yaml-cpp stops at a few hundred levels)");
         }
         catch (const YAML::Exception &e)
         {
@@ -30,6 +72,8 @@ namespace bgonav::detail
         }
         if (!root.IsMap())
             throw InputError(file, "", "expected a YAML mapping (key: value lines) at the top level");
+        std::set<std::pair<int, int>> visited;
+        rejectDuplicateKeys(file, root, "", visited);
         return root;
     }
 
@@ -69,6 +113,40 @@ namespace bgonav::detail
             return value;
         }
 
+        double positive(const YAML::Node &n, const std::string &field) const
+        {
+            const double v = number(n, field);
+            if (!(v > 0.0))
+                fail(field, "must be positive, got " + detail::formatNumber(v));
+            return v;
+        }
+
+        double nonNegative(const YAML::Node &n, const std::string &field) const
+        {
+            const double v = number(n, field);
+            if (v < 0.0)
+                fail(field, "must not be negative, got " + detail::formatNumber(v));
+            return v;
+        }
+
+        bool boolean(const YAML::Node &n, const std::string &field) const
+        {
+            bool b = false;
+            if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b))
+                fail(field, "expected true or false");
+            return b;
+        }
+
+        /** \brief The node as the user wrote it (a scalar's text, else its YAML), for messages. */
+        static std::string text(const YAML::Node &n)
+        {
+            if (n.IsScalar())
+                return n.Scalar();
+            std::ostringstream s;
+            s << n;
+            return s.str();
+        }
+
         double requiredNumber(const std::string &key) const
         {
             if (!has(key))
@@ -80,7 +158,7 @@ namespace bgonav::detail
         {
             const double v = requiredNumber(key);
             if (!(v > 0.0))
-                fail(path(key), "must be positive, got " + formatNumber(v));
+                fail(path(key), "must be positive, got " + detail::formatNumber(v));
             return v;
         }
 
@@ -90,7 +168,7 @@ namespace bgonav::detail
                 return fallback;
             const double v = number(node_[key], path(key));
             if (v < 0.0)
-                fail(path(key), "must not be negative, got " + formatNumber(v));
+                fail(path(key), "must not be negative, got " + detail::formatNumber(v));
             return v;
         }
 
@@ -100,7 +178,7 @@ namespace bgonav::detail
                 return fallback;
             const double v = number(node_[key], path(key));
             if (!(v > 0.0))
-                fail(path(key), "must be positive, got " + formatNumber(v));
+                fail(path(key), "must be positive, got " + detail::formatNumber(v));
             return v;
         }
 
@@ -110,8 +188,8 @@ namespace bgonav::detail
                 return fallback;
             const double v = number(node_[key], path(key));
             if (v < lo || v > hi)
-                fail(path(key), "must lie in [" + formatNumber(lo) + ", " + formatNumber(hi) + "], got " +
-                                    formatNumber(v));
+                fail(path(key), "must lie in [" + detail::formatNumber(lo) + ", " + detail::formatNumber(hi) + "], got " +
+                                    detail::formatNumber(v));
             return v;
         }
 
@@ -197,4 +275,4 @@ namespace bgonav::detail
         YAML::Node node_;
         std::string prefix_;
     };
-}  // namespace bgonav::detail
+}  // namespace bgonav
