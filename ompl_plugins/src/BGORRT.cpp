@@ -347,7 +347,7 @@ ob::PlannerStatus bgonav::BGORRT::solve(const ob::PlannerTerminationCondition &p
     for (auto it = chain.rbegin(); it != chain.rend(); ++it)
         path->append((*it)->state);
     const KinematicConstraints kc = position_ ? settings_.constraints() : KinematicConstraints{};
-    postProcessPath(*path, {settings_.getPrune(), settings_.getTighten(), settings_.getSmooth()}, kc, ptc);
+    postProcessPath(*path, settings_.postProcessingSteps(), kc, ptc);
     pdef_->addSolutionPath(path, approximate, approximate ? approximationDistance : 0., getName());
     OMPL_INFORM("%s: Created %u states", getName().c_str(), nn_->size());
     return {true, approximate};

@@ -305,7 +305,7 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
     std::size_t exploreTarget = 0;
     std::shared_ptr<og::PathGeometric> firstPath;
     const KinematicConstraints kc = position_ ? settings_.constraints() : KinematicConstraints{};
-    const PostProcessingSteps steps{settings_.getPrune(), settings_.getTighten(), settings_.getSmooth()};
+    const PostProcessingSteps steps = settings_.postProcessingSteps();
     // The graph search joins states without the turn test, so it is left out under kinematic constraints.
     const bool useGraph = graphNeighbors_ > 0 && !kc.any();
     const bool anytime = anytime_ && useGraph;

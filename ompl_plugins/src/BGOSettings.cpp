@@ -47,6 +47,14 @@ bool bgonav::BGOSettings::setAttractionDecay(double decay)
     return true;
 }
 
+bool bgonav::BGOSettings::setClearanceMargin(double margin)
+{
+    if (!(margin == kAutoClearanceMargin || (std::isfinite(margin) && margin >= 0.)))
+        return refuse("clearance_margin", margin, "a finite distance >= 0, or -1 = auto");
+    clearanceMargin_ = margin;
+    return true;
+}
+
 bool bgonav::BGOSettings::setMaxTurnAngle(double degrees)
 {
     if (!(degrees >= 0. && degrees <= 180.))
@@ -89,6 +97,7 @@ void bgonav::BGOSettings::declare(ompl::base::ParamSet &params)
     dbl("max_turn_angle", &BGOSettings::setMaxTurnAngle, &BGOSettings::getMaxTurnAngle, "0.:1.:180.");
     dbl("min_segment_length", &BGOSettings::setMinSegmentLength, &BGOSettings::getMinSegmentLength,
         "0.:.1:100.");
+    dbl("clearance_margin", &BGOSettings::setClearanceMargin, &BGOSettings::getClearanceMargin, "-1.:.01:10.");
     dbl("max_climb_angle", &BGOSettings::setMaxClimbAngle, &BGOSettings::getMaxClimbAngle, "0.:1.:89.");
     params.declareParam<bool>("prune", [this](bool v) { setPrune(v); }, [this] { return getPrune(); });
     params["prune"].setRangeSuggestion("0,1");

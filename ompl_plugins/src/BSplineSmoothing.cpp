@@ -231,6 +231,10 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
     {
         if (ptc)
             return false;
+        PostProcessingTimes *times = options.times;
+        if (times && round > 0)
+            ++times->repairRounds;
+        StageTimer timer(times ? (round == 0 ? &times->spline : &times->repair) : nullptr);
         std::vector<Eigen::Vector3d> ctrl;
         std::vector<std::size_t> origin;
         for (std::size_t i = 0; i < n; ++i)
@@ -302,6 +306,7 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
         pos.front() = vertex.front();
         pos.back() = vertex.back();
 
+        timer.switchTo(times ? (round == 0 ? &times->splineValidity : &times->repair) : nullptr);
         std::set<int> badSpans;
         for (std::size_t i = 0; i + 1 < samples.size(); ++i)
         {

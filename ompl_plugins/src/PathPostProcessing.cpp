@@ -240,15 +240,24 @@ void bgonav::postProcessPath(og::PathGeometric &path, const PostProcessingSteps 
     // one (OMPL's discrete validator) a moved vertex can land between two samples of an earlier check, and the
     // promise "the returned path is valid" must still hold.
     const bool exact = exactWorldValidation(*path.getSpaceInformation());
-    auto stage = [&](const char *name, auto &&apply)
+    PostProcessingTimes *times = steps.times;
+    if (times)
+        ++times->calls;
+    auto slot = [times](double PostProcessingTimes::*member) { return times ? &(times->*member) : nullptr; };
+    auto stage = [&](const char *name, double *timeSlot, auto &&apply)
     {
         if (exact)
         {
+            StageTimer timer(timeSlot);
             apply();
             return;
         }
         og::PathGeometric before(path);
-        apply();
+        {
+            StageTimer timer(timeSlot);
+            apply();
+        }
+        StageTimer timer(slot(&PostProcessingTimes::revalidation));
         if (!isPathValidInOrder(path))
         {
             OMPL_WARN("bgonav::postProcessPath: %s made the path invalid under the motion validator; undone", name);
@@ -257,9 +266,14 @@ void bgonav::postProcessPath(og::PathGeometric &path, const PostProcessingSteps 
     };
     const bool positional = PositionAccess::supports(*path.getSpaceInformation()->getStateSpace());
     if (steps.prune && !ptc)
-        stage("pruning", [&] { greedyPrune(path, constraints, ptc); });
+        stage("pruning", slot(&PostProcessingTimes::prune), [&] { greedyPrune(path, constraints, ptc); });
     if (steps.prune && steps.tighten && positional && !ptc)
-        stage("corner tightening", [&] { tightenCorners(path, constraints, 4, ptc); });
+        stage("corner tightening", slot(&PostProcessingTimes::tighten),
+              [&] { tightenCorners(path, constraints, 4, ptc); });
     if (steps.smooth && positional && !ptc)
-        stage("B-spline smoothing", [&] { clampedBSplineSmooth(path, constraints, {}, ptc); });
+    {
+        BSplineOptions options;
+        options.times = times;
+        stage("B-spline smoothing", nullptr, [&] { clampedBSplineSmooth(path, constraints, options, ptc); });
+    }
 }

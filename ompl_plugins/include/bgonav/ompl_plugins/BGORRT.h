@@ -79,6 +79,11 @@ namespace bgonav
         bool getTighten() const { return settings_.getTighten(); }
         void setSmooth(bool smooth) { settings_.setSmooth(smooth); }
         bool getSmooth() const { return settings_.getSmooth(); }
+        /** \brief See BGOSettings::setClearanceMargin (parameter clearance_margin). */
+        bool setClearanceMargin(double margin) { return settings_.setClearanceMargin(margin); }
+        double getClearanceMargin() const { return settings_.getClearanceMargin(); }
+        /** \brief Stage times of post-processing are added to *times (null = off); for benchmarks. */
+        void setPostProcessingTimes(PostProcessingTimes *times) { settings_.setPostProcessingTimes(times); }
         void setMaxTurnAngle(double degrees) { settings_.setMaxTurnAngle(degrees); }
         double getMaxTurnAngle() const { return settings_.getMaxTurnAngle(); }
         void setMinSegmentLength(double length) { settings_.setMinSegmentLength(length); }

@@ -7,6 +7,7 @@
 #include <ompl/base/GenericParam.h>
 
 #include "bgonav/ompl_plugins/KinematicConstraints.h"
+#include "bgonav/ompl_plugins/PathPostProcessing.h"
 
 namespace bgonav
 {
@@ -40,6 +41,7 @@ namespace bgonav
         | prune | greedy pruning of the solution | true |
         | tighten | corner cutting after pruning (tightenCorners; not in the thesis) | true |
         | smooth | clamped cubic B-spline of the pruned solution | true |
+        | clearance_margin | distance that pruning, tightening and the spline keep from invalid states, in the space's position units; -1 = auto (0 under exact world validation, else half the space's longest valid segment) | -1 |
         | max_turn_angle | θmax in degrees, (0, 180]; 0 = off | 0 |
         | min_segment_length | L; 0 = off | 0 |
         | max_climb_angle | φmax in degrees, (0, 90); 0 = off (3D only) | 0 | */
@@ -69,6 +71,17 @@ namespace bgonav
         bool getTighten() const { return tighten_; }
         void setSmooth(bool smooth) { smooth_ = smooth; }
         bool getSmooth() const { return smooth_; }
+        /** \brief margin >= 0, or kAutoClearanceMargin (-1). See PostProcessingSteps::clearanceMargin. */
+        bool setClearanceMargin(double margin);
+        double getClearanceMargin() const { return clearanceMargin_; }
+        /** \brief Where post-processing adds its stage times (null = not measured; see PostProcessingTimes). The
+            object must outlive the planner's solve() calls. */
+        void setPostProcessingTimes(PostProcessingTimes *times) { times_ = times; }
+        /** \brief The stages, margin and timing that the planners pass to postProcessPath(). */
+        PostProcessingSteps postProcessingSteps() const
+        {
+            return {prune_, tighten_, smooth_, times_, clearanceMargin_};
+        }
         bool setMaxTurnAngle(double degrees);
         double getMaxTurnAngle() const { return maxTurnDeg_; }
         bool setMinSegmentLength(double length);
@@ -96,6 +109,8 @@ namespace bgonav
         bool prune_{true};
         bool smooth_{true};
         bool tighten_{true};
+        double clearanceMargin_{kAutoClearanceMargin};
+        PostProcessingTimes *times_{nullptr};
         double maxTurnDeg_{0.};
         double maxClimbDeg_{0.};
         KinematicConstraints constraints_;

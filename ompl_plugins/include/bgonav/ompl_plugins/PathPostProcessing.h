@@ -1,5 +1,7 @@
 #pragma once
 
+#include <chrono>
+
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -39,6 +41,59 @@ namespace bgonav
                         const ompl::base::PlannerTerminationCondition &ptc =
                             ompl::base::plannerNonTerminatingCondition());
 
+    /** \brief The clearance margin value that asks for the automatic choice (resolvedClearanceMargin()). */
+    constexpr double kAutoClearanceMargin = -1.;
+
+    /** \brief Wall-clock seconds (steady clock) spent in each post-processing stage, accumulated over calls.
+        Filled only when a caller asks for it (PostProcessingSteps::times, BSplineOptions::times, or a planner's
+        setPostProcessingTimes()); a null pointer costs one branch per stage. Benchmarks read it to show where
+        the first-path time goes. */
+    struct PostProcessingTimes
+    {
+        double prune{0.};
+        double tighten{0.};
+        double spline{0.};          ///< building and sampling the curve of the first round
+        double splineValidity{0.};  ///< checking the first round's chords
+        double repair{0.};          ///< every round after the first (sampling and checks)
+        double revalidation{0.};    ///< isPathValidInOrder() after a stage, with a sampling validator only
+        unsigned long calls{0};     ///< postProcessPath() calls
+        unsigned long repairRounds{0};
+
+        double total() const { return prune + tighten + spline + splineValidity + repair + revalidation; }
+    };
+
+    /** \brief Adds the steady-clock time of its own lifetime to *slot; does nothing (reads no clock) for null. */
+    class StageTimer
+    {
+    public:
+        explicit StageTimer(double *slot) : slot_(slot)
+        {
+            if (slot_)
+                start_ = std::chrono::steady_clock::now();
+        }
+        ~StageTimer()
+        {
+            switchTo(nullptr);
+        }
+        /** \brief Charges the time so far to the current slot and the time from now on to `slot`. */
+        void switchTo(double *slot)
+        {
+            if (!slot_ && !slot)
+                return;
+            const auto now = std::chrono::steady_clock::now();
+            if (slot_)
+                *slot_ += std::chrono::duration<double>(now - start_).count();
+            slot_ = slot;
+            start_ = now;
+        }
+        StageTimer(const StageTimer &) = delete;
+        StageTimer &operator=(const StageTimer &) = delete;
+
+    private:
+        double *slot_;
+        std::chrono::steady_clock::time_point start_{};
+    };
+
     /** \brief Options of clampedBSplineSmooth(). The curve is sampled adaptively: each span is halved until every
         piece is within chordTolerance of the curve at its parameter midpoint, turns by at most maxSampleTurn
         between its halves and is no longer than maxChordLength. Straight spans (collinear control points, as next
@@ -55,6 +110,8 @@ namespace bgonav
         double maxSampleTurn{10.};
         /** \brief Upper bound on repair rounds (each raises some control-point multiplicity). */
         unsigned int maxRepairRounds{64};
+        /** \brief When not null, the time of the spline's stages is added to it. */
+        PostProcessingTimes *times{nullptr};
     };
 
     /** \brief Clamped (open uniform) cubic B-spline of thesis §3.2.3 / NOTES §8 through the path's vertices as
@@ -91,6 +148,11 @@ namespace bgonav
         bool prune{true};
         bool tighten{true};  ///< only after pruning
         bool smooth{true};
+        /** \brief When not null, the time of each stage is added to it. */
+        PostProcessingTimes *times{nullptr};
+        /** \brief Distance that pruning's shortcuts, tightening's cuts and the spline's chords keep from invalid
+            states (resolvedClearanceMargin()); kAutoClearanceMargin picks one from the space information. */
+        double clearanceMargin{kAutoClearanceMargin};
     };
 
     /** \brief The BGO planners' pipeline on any path: greedyPrune(), tightenCorners(), clampedBSplineSmooth().
