@@ -11,8 +11,10 @@
 #include <Eigen/Geometry>
 #include <ompl/base/SpaceInformation.h>
 
+#include "bgonav/ompl_plugins/ClearanceMargin.h"
 #include "bgonav/ompl_plugins/PathPostProcessing.h"
 #include "bgonav/ompl_plugins/PositionAccess.h"
+#include "bgonav/ompl_plugins/WorldValidity.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -161,25 +163,31 @@ namespace
         states.clear();
     }
 
-    /** Exact chord checks, remembered by the bytes of both states: a chord re-sampled bit-identically in a
-        later repair round is not checked again (same states, same deterministic validator, same answer). */
+    /** Chord checks, remembered by the bytes of both states and the kind of check: a chord re-sampled
+        bit-identically in a later repair round is not checked again (same states, same deterministic validator,
+        same answer). A curved chord keeps the clearance margin; a chord of a straight span lies on the input
+        polyline and gets the plain check, or none under exact validation (a part of a valid motion is valid). */
     class ChordCache
     {
     public:
-        explicit ChordCache(const ob::SpaceInformationPtr &si)
-          : si_(si), bytes_(si->getStateSpace()->getSerializationLength())
+        ChordCache(const ob::SpaceInformationPtr &si, double margin)
+          : si_(si), bytes_(si->getStateSpace()->getSerializationLength()), margin_(si, margin),
+            exact_(bgonav::exactWorldValidation(*si))
         {
         }
 
-        bool checkMotion(const ob::State *a, const ob::State *b)
+        bool checkMotion(const ob::State *a, const ob::State *b, bool onPolyline)
         {
-            std::string key(2 * bytes_, '\0');
+            if (onPolyline && exact_)
+                return true;
+            std::string key(2 * bytes_ + 1, '\0');
             si_->getStateSpace()->serialize(&key[0], a);
             si_->getStateSpace()->serialize(&key[bytes_], b);
+            key.back() = onPolyline ? 'p' : 'c';
             const auto it = known_.find(key);
             if (it != known_.end())
                 return it->second;
-            const bool valid = si_->checkMotion(a, b);
+            const bool valid = onPolyline ? si_->checkMotion(a, b) : margin_(a, b);
             known_.emplace(std::move(key), valid);
             return valid;
         }
@@ -187,6 +195,8 @@ namespace
     private:
         const ob::SpaceInformationPtr &si_;
         std::size_t bytes_;
+        bgonav::MarginMotionCheck margin_;
+        bool exact_;
         std::unordered_map<std::string, bool> known_;
     };
 }  // namespace
@@ -224,7 +234,7 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
         tol.turn = std::min(tol.turn, 0.5 * constraints.maxTurnAngle);
     tol.maxChord = options.maxChordLength > 0. ? options.maxChordLength : std::numeric_limits<double>::infinity();
 
-    ChordCache cache(si);
+    ChordCache cache(si, options.clearanceMargin);
     std::vector<int> multiplicity(n, 1);
     std::vector<ob::State *> samples;
     for (unsigned int round = 0; round < options.maxRepairRounds; ++round)
@@ -254,9 +264,11 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
         std::vector<Eigen::Vector3d> pos;
         std::vector<double> param;
         std::vector<int> spanOfSample;
+        std::vector<char> straightSpan(static_cast<std::size_t>(spans), 0);
         for (int k = 0; k < spans; ++k)
         {
             const Span span(ctrl, knots, degree, k);
+            straightSpan[static_cast<std::size_t>(k)] = span.straight();
             const Eigen::Vector3d c0 = span.at(0.), c1 = span.at(1.);
             if (pos.empty())
             {
@@ -266,7 +278,7 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
             }
             std::vector<Eigen::Vector3d> spanPos;
             std::vector<double> spanParam;
-            if (span.straight())
+            if (straightSpan[static_cast<std::size_t>(k)])
                 subdivide(span, 0., c0, 1., c1, tol, 0, spanPos, spanParam);
             else
             {
@@ -319,7 +331,8 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
             if (ok && i > 0)
                 ok = constraints.turnAllowed(pos[i - 1], pos[i], pos[i + 1]);
             if (ok)
-                ok = cache.checkMotion(samples[i], samples[i + 1]);
+                ok = cache.checkMotion(samples[i], samples[i + 1],
+                                       straightSpan[static_cast<std::size_t>(spanOfSample[i + 1])] != 0);
             if (!ok)
             {
                 badSpans.insert(spanOfSample[i + 1]);

@@ -6,6 +6,7 @@
 
 #include <ompl/base/SpaceInformation.h>
 
+#include "bgonav/ompl_plugins/ClearanceMargin.h"
 #include "bgonav/ompl_plugins/PositionAccess.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
 
@@ -28,7 +29,8 @@ namespace
         kinematic constraints (as greedyPrune tests them), scanning forward once: O(n) motion checks, against
         greedyPrune's O(n^2). Tightening leaves such vertices (a cut point that lines up with the next one). */
     void dropRedundantVertices(og::PathGeometric &path, const bgonav::KinematicConstraints &constraints,
-                               const bgonav::PositionAccess &access, const ob::PlannerTerminationCondition &ptc)
+                               const bgonav::PositionAccess &access, const bgonav::MarginMotionCheck &check,
+                               const ob::PlannerTerminationCondition &ptc)
     {
         const ob::SpaceInformationPtr &si = path.getSpaceInformation();
         std::vector<ob::State *> &s = path.getStates();
@@ -43,7 +45,7 @@ namespace
                           (i < 2 || constraints.turnAllowed(access.get(s[i - 2]), a, b)) &&
                           (i + 2 >= s.size() || constraints.turnAllowed(a, b, access.get(s[i + 2])));
             }
-            if (allowed && si->checkMotion(s[i - 1], s[i + 1]))
+            if (allowed && check(s[i - 1], s[i + 1]))
             {
                 si->freeState(s[i]);
                 s.erase(s.begin() + static_cast<std::ptrdiff_t>(i));
@@ -56,7 +58,7 @@ namespace
 }  // namespace
 
 bool bgonav::greedyPrune(og::PathGeometric &path, const KinematicConstraints &constraints,
-                         const ob::PlannerTerminationCondition &ptc)
+                         const ob::PlannerTerminationCondition &ptc, double clearanceMargin)
 {
     const std::size_t n = path.getStateCount();
     if (n < 3)
@@ -68,6 +70,8 @@ bool bgonav::greedyPrune(og::PathGeometric &path, const KinematicConstraints &co
         p = positionsOf(path, PositionAccess(*si->getStateSpace()));
     std::vector<ob::State *> &s = path.getStates();
     const double inputLength = path.length();
+    // Shortcuts keep the margin; the fallback, the input's own segment, is kept as it is.
+    const MarginMotionCheck check(si, clearanceMargin);
 
     // Kept indices, collected from the goal backwards.
     std::vector<std::size_t> kept{n - 1};
@@ -96,7 +100,7 @@ bool bgonav::greedyPrune(og::PathGeometric &path, const KinematicConstraints &co
                 if (j > 0 && !constraints.turnAllowed(p[j - 1], p[j], p[cur]))
                     continue;
             }
-            if (si->checkMotion(s[j], s[cur]))
+            if (check(s[j], s[cur]))
             {
                 chosen = j;
                 break;
@@ -132,7 +136,7 @@ bool bgonav::greedyPrune(og::PathGeometric &path, const KinematicConstraints &co
 }
 
 bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints &constraints, unsigned int rounds,
-                            const ob::PlannerTerminationCondition &ptc)
+                            const ob::PlannerTerminationCondition &ptc, double clearanceMargin)
 {
     const ob::SpaceInformationPtr &si = path.getSpaceInformation();
     if (!PositionAccess::supports(*si->getStateSpace()))
@@ -144,6 +148,7 @@ bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints 
     // P and Q lie on valid motions U -> V and V -> W: under exact validation P is valid and U -> P, Q -> W are
     // valid; a sampling validator checks a sub-segment at other points than the whole one, so it must be asked.
     const bool exact = exactWorldValidation(*si);
+    const MarginMotionCheck check(si, clearanceMargin);
     bool completed = true;
     // Cut resolution and the per-round stop: 5e-4 of the input length (0.06 m on a 115 m path). A cut shorter
     // than the resolution changes the length by less than that, and a round that gains less than it is the last.
@@ -151,6 +156,7 @@ bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints 
     for (unsigned int round = 0; round < rounds && completed; ++round)
     {
         const double before = path.length();
+        bool cut = false;
         std::vector<ob::State *> &s = path.getStates();
         for (std::size_t i = 1; i + 1 < s.size(); ++i)
         {
@@ -178,27 +184,35 @@ bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints 
                 }
                 // A motion validator may assume its first state valid (OMPL's discrete one does), so P is
                 // checked on its own.
-                return (exact || si->isValid(p)) && si->checkMotion(p, q);
+                return (exact || si->isValid(p)) && check(p, q);
             };
-            // Bisection to an absolute resolution (in distance along the shorter leg) rather than a fixed
-            // number of halvings; the smallest useful cut is tried first, so a corner that is already taut
-            // (every round after the first has many) costs one motion check instead of a full bisection.
-            const double leg = std::min((v - u).norm(), (w - v).norm());
-            if (leg < 1e-9)
+            // P and Q at the same fraction t of both legs make PQ = t |u - w|, so the cut shortens the path by
+            // exactly t * gain, gain = |u - v| + |v - w| - |u - w|. Bisection runs until the bracket is worth
+            // less than half the resolution in length; a corner whose whole cut is worth less than the
+            // resolution is left as it is (no check), and the smallest useful cut is tried first, so a corner
+            // that is already taut (every round after the first has many) costs one motion check.
+            const double gain = (v - u).norm() + (w - v).norm() - (w - u).norm();
+            if (!(gain > resolution))
                 continue;
-            const double minCut = std::min(0.5, resolution / leg);
+            const double minCut = std::min(0.5, 0.5 * resolution / gain);
             if (!feasible(minCut))
                 continue;
             double lo = minCut, hi = 1.;
             bool pqAtLo = true;  // p and q hold the cut points of lo (the last feasible() call was at lo)
-            while ((hi - lo) * leg > resolution)
+            while ((hi - lo) * gain > 0.5 * resolution)
             {
                 const double mid = 0.5 * (lo + hi);
                 pqAtLo = feasible(mid);
                 (pqAtLo ? lo : hi) = mid;
             }
-            if ((!pqAtLo && !feasible(lo)) || (v - u).norm() * lo < 1e-6)
+            if ((v - u).norm() * lo < 1e-6)
                 continue;
+            if (!pqAtLo)
+            {
+                // lo passed feasible() already; only its cut points are needed again.
+                space->interpolate(s[i], s[i - 1], lo, p);
+                space->interpolate(s[i], s[i + 1], lo, q);
+            }
             if (!exact && (!si->checkMotion(s[i - 1], p) || !si->checkMotion(q, s[i + 1])))
                 continue;
             // p and q hold the cut points of lo.
@@ -208,8 +222,12 @@ bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints 
             s[i] = np;
             s.insert(s.begin() + static_cast<std::ptrdiff_t>(i) + 1, nq);
             ++i;  // continue after Q; the next corner sees Q as its predecessor
+            cut = true;
         }
-        dropRedundantVertices(path, constraints, access, ptc);
+        // A round that cut nothing left the path as it was: no vertex became redundant, no later round differs.
+        if (!cut)
+            break;
+        dropRedundantVertices(path, constraints, access, check, ptc);
         if (before - path.length() < resolution)
             break;
     }
@@ -265,15 +283,17 @@ void bgonav::postProcessPath(og::PathGeometric &path, const PostProcessingSteps 
         }
     };
     const bool positional = PositionAccess::supports(*path.getSpaceInformation()->getStateSpace());
+    const double margin = resolvedClearanceMargin(*path.getSpaceInformation(), steps.clearanceMargin);
     if (steps.prune && !ptc)
-        stage("pruning", slot(&PostProcessingTimes::prune), [&] { greedyPrune(path, constraints, ptc); });
+        stage("pruning", slot(&PostProcessingTimes::prune), [&] { greedyPrune(path, constraints, ptc, margin); });
     if (steps.prune && steps.tighten && positional && !ptc)
         stage("corner tightening", slot(&PostProcessingTimes::tighten),
-              [&] { tightenCorners(path, constraints, 4, ptc); });
+              [&] { tightenCorners(path, constraints, 4, ptc, margin); });
     if (steps.smooth && positional && !ptc)
     {
         BSplineOptions options;
         options.times = times;
+        options.clearanceMargin = margin;
         stage("B-spline smoothing", nullptr, [&] { clampedBSplineSmooth(path, constraints, options, ptc); });
     }
 }

@@ -41,7 +41,7 @@ namespace bgonav
         | prune | greedy pruning of the solution | true |
         | tighten | corner cutting after pruning (tightenCorners; not in the thesis) | true |
         | smooth | clamped cubic B-spline of the pruned solution | true |
-        | clearance_margin | distance that pruning, tightening and the spline keep from invalid states, in the space's position units; -1 = auto (0 under exact world validation, else half the space's longest valid segment) | -1 |
+        | clearance_margin | distance that pruning, tightening and the spline keep from invalid states, in the space's position units; -1 = auto (half the space's longest valid segment with OMPL's DiscreteMotionValidator, else 0) | -1 |
         | max_turn_angle | θmax in degrees, (0, 180]; 0 = off | 0 |
         | min_segment_length | L; 0 = off | 0 |
         | max_climb_angle | φmax in degrees, (0, 90); 0 = off (3D only) | 0 | */

@@ -17,17 +17,20 @@ namespace bgonav
         checkKinematics) and climb, the turn at its end (with the
         segment already kept after it) and the turn at its start (with the original segment before it), so the
         original segment is always a feasible fallback and pruning never creates a violation that the input did
-        not have. The result is never longer than the input (triangle inequality; checked).
+        not have. The result is never longer than the input (triangle inequality; checked). A shortcut must also
+        keep clearanceMargin from invalid states (MarginMotionCheck); 0 = the plain motion check.
 
         Polls ptc before every vertex; when it fires, the part pruned so far is joined to the untouched rest of
         the input (still valid) and false is returned. Returns true when pruning ran to completion. */
     bool greedyPrune(ompl::geometric::PathGeometric &path, const KinematicConstraints &constraints = {},
                      const ompl::base::PlannerTerminationCondition &ptc =
-                         ompl::base::plannerNonTerminatingCondition());
+                         ompl::base::plannerNonTerminatingCondition(),
+                     double clearanceMargin = 0.);
 
     /** \brief Deterministic corner cutting after greedyPrune() (not in the thesis; an addition measured in the
         benchmark): each interior vertex v between u and w is replaced by P = v + t(u − v) and Q = v + t(w − v)
-        with the largest t in (0, 1) found by bisection for which P → Q passes `si->checkMotion` and the
+        with the largest t in (0, 1) found by bisection for which P → Q passes `si->checkMotion` (with
+        clearanceMargin kept from invalid states, MarginMotionCheck) and the
         kinematic constraints (length of the three new segments, turns at P and Q, climb). Greedy pruning only
         keeps tree vertices, which lie off the obstacle corners; cutting the corners pulls the polyline taut
         around them. The bisection stops at a resolution of 5e-4 of the input length (distance along the shorter leg),
@@ -39,7 +42,8 @@ namespace bgonav
     bool tightenCorners(ompl::geometric::PathGeometric &path, const KinematicConstraints &constraints = {},
                         unsigned int rounds = 4,
                         const ompl::base::PlannerTerminationCondition &ptc =
-                            ompl::base::plannerNonTerminatingCondition());
+                            ompl::base::plannerNonTerminatingCondition(),
+                        double clearanceMargin = 0.);
 
     /** \brief The clearance margin value that asks for the automatic choice (resolvedClearanceMargin()). */
     constexpr double kAutoClearanceMargin = -1.;
@@ -110,6 +114,10 @@ namespace bgonav
         double maxSampleTurn{10.};
         /** \brief Upper bound on repair rounds (each raises some control-point multiplicity). */
         unsigned int maxRepairRounds{64};
+        /** \brief Distance the curved chords keep from invalid states (MarginMotionCheck); chords of straight
+            spans lie on the input polyline and get the plain check (none under exact world validation, where
+            the valid input already covers them). */
+        double clearanceMargin{0.};
         /** \brief When not null, the time of the spline's stages is added to it. */
         PostProcessingTimes *times{nullptr};
     };
