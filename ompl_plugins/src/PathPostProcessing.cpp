@@ -15,6 +15,10 @@ namespace og = ompl::geometric;
 
 namespace
 {
+    /** Fraction of tightening's resolution that a corner's remaining cut may be worth when its bisection stops
+        (and below which a whole corner is not worth cutting): small enough that the many shallow corners of the
+        later rounds add up to no longer a path than a bracket of the resolution along the shorter leg gave. */
+    constexpr double kCutPrecision = 0.1;
     std::vector<Eigen::Vector3d> positionsOf(const og::PathGeometric &path, const bgonav::PositionAccess &access)
     {
         std::vector<Eigen::Vector3d> p;
@@ -188,18 +192,18 @@ bool bgonav::tightenCorners(og::PathGeometric &path, const KinematicConstraints 
             };
             // P and Q at the same fraction t of both legs make PQ = t |u - w|, so the cut shortens the path by
             // exactly t * gain, gain = |u - v| + |v - w| - |u - w|. Bisection runs until the bracket is worth
-            // less than half the resolution in length; a corner whose whole cut is worth less than the
-            // resolution is left as it is (no check), and the smallest useful cut is tried first, so a corner
-            // that is already taut (every round after the first has many) costs one motion check.
+            // less than kCutPrecision of the resolution in length; a corner whose whole cut is worth less is left
+            // as it is (no check), and the smallest useful cut is tried first, so a corner that is already taut
+            // (every round after the first has many) costs one motion check.
             const double gain = (v - u).norm() + (w - v).norm() - (w - u).norm();
-            if (!(gain > resolution))
+            if (!(gain > kCutPrecision * resolution))
                 continue;
-            const double minCut = std::min(0.5, 0.5 * resolution / gain);
+            const double minCut = std::min(0.5, kCutPrecision * resolution / gain);
             if (!feasible(minCut))
                 continue;
             double lo = minCut, hi = 1.;
             bool pqAtLo = true;  // p and q hold the cut points of lo (the last feasible() call was at lo)
-            while ((hi - lo) * gain > 0.5 * resolution)
+            while ((hi - lo) * gain > kCutPrecision * resolution)
             {
                 const double mid = 0.5 * (lo + hi);
                 pqAtLo = feasible(mid);
