@@ -1,5 +1,7 @@
 #pragma once
 
+#include <chrono>
+
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -15,16 +17,19 @@ namespace bgonav
         checkKinematics) and climb, the turn at its end (with the
         segment already kept after it) and the turn at its start (with the original segment before it), so the
         original segment is always a feasible fallback and pruning never creates a violation that the input did
-        not have. The result is never longer than the input (triangle inequality; checked).
+        not have. The result is never longer than the input (triangle inequality; checked). A shortcut must also
+        keep clearanceMargin from invalid states (MarginMotionCheck); 0 = the plain motion check.
 
         Polls ptc before every vertex; when it fires, the part pruned so far is joined to the untouched rest of
         the input (still valid) and false is returned. Returns true when pruning ran to completion. */
     bool greedyPrune(ompl::geometric::PathGeometric &path, const KinematicConstraints &constraints = {},
                      const ompl::base::PlannerTerminationCondition &ptc =
-                         ompl::base::plannerNonTerminatingCondition());
+                         ompl::base::plannerNonTerminatingCondition(),
+                     double clearanceMargin = 0.);
 
-    /** \brief Deterministic corner cutting after greedyPrune() (not in the thesis; an addition): each interior vertex v between u and w is replaced by P = v + t(u − v) and Q = v + t(w − v)
-        with the largest t in (0, 1) found by bisection for which P → Q passes `si->checkMotion` and the
+    /** rief Deterministic corner cutting after greedyPrune() (not in the thesis; an addition): each interior vertex v between u and w is replaced by P = v + t(u − v) and Q = v + t(w − v)
+        with the largest t in (0, 1) found by bisection for which P → Q passes `si->checkMotion` (with
+        clearanceMargin kept from invalid states, MarginMotionCheck) and the
         kinematic constraints (length of the three new segments, turns at P and Q, climb). Greedy pruning only
         keeps tree vertices, which lie off the obstacle corners; cutting the corners pulls the polyline taut
         around them. The bisection stops at a resolution of 5e-4 of the input length (distance along the shorter leg),
@@ -36,7 +41,61 @@ namespace bgonav
     bool tightenCorners(ompl::geometric::PathGeometric &path, const KinematicConstraints &constraints = {},
                         unsigned int rounds = 4,
                         const ompl::base::PlannerTerminationCondition &ptc =
-                            ompl::base::plannerNonTerminatingCondition());
+                            ompl::base::plannerNonTerminatingCondition(),
+                        double clearanceMargin = 0.);
+
+    /** \brief The clearance margin value that asks for the automatic choice (resolvedClearanceMargin()). */
+    constexpr double kAutoClearanceMargin = -1.;
+
+    /** \brief Wall-clock seconds (steady clock) spent in each post-processing stage, accumulated over calls.
+        Filled only when a caller asks for it (PostProcessingSteps::times, BSplineOptions::times, or a planner's
+        setPostProcessingTimes()); a null pointer costs one branch per stage. Benchmarks read it to show where
+        the first-path time goes. */
+    struct PostProcessingTimes
+    {
+        double prune{0.};
+        double tighten{0.};
+        double spline{0.};          ///< building and sampling the curve of the first round
+        double splineValidity{0.};  ///< checking the first round's chords
+        double repair{0.};          ///< every round after the first (sampling and checks)
+        double revalidation{0.};    ///< isPathValidInOrder() after a stage, with a sampling validator only
+        unsigned long calls{0};     ///< postProcessPath() calls
+        unsigned long repairRounds{0};
+
+        double total() const { return prune + tighten + spline + splineValidity + repair + revalidation; }
+    };
+
+    /** \brief Adds the steady-clock time of its own lifetime to *slot; does nothing (reads no clock) for null. */
+    class StageTimer
+    {
+    public:
+        explicit StageTimer(double *slot) : slot_(slot)
+        {
+            if (slot_)
+                start_ = std::chrono::steady_clock::now();
+        }
+        ~StageTimer()
+        {
+            switchTo(nullptr);
+        }
+        /** \brief Charges the time so far to the current slot and the time from now on to `slot`. */
+        void switchTo(double *slot)
+        {
+            if (!slot_ && !slot)
+                return;
+            const auto now = std::chrono::steady_clock::now();
+            if (slot_)
+                *slot_ += std::chrono::duration<double>(now - start_).count();
+            slot_ = slot;
+            start_ = now;
+        }
+        StageTimer(const StageTimer &) = delete;
+        StageTimer &operator=(const StageTimer &) = delete;
+
+    private:
+        double *slot_;
+        std::chrono::steady_clock::time_point start_{};
+    };
 
     /** \brief Options of clampedBSplineSmooth(). The curve is sampled adaptively: each span is halved until every
         piece is within chordTolerance of the curve at its parameter midpoint, turns by at most maxSampleTurn
@@ -54,6 +113,12 @@ namespace bgonav
         double maxSampleTurn{10.};
         /** \brief Upper bound on repair rounds (each raises some control-point multiplicity). */
         unsigned int maxRepairRounds{64};
+        /** \brief Distance the curved chords keep from invalid states (MarginMotionCheck); chords of straight
+            spans lie on the input polyline and get the plain check (none under exact world validation, where
+            the valid input already covers them). */
+        double clearanceMargin{0.};
+        /** \brief When not null, the time of the spline's stages is added to it. */
+        PostProcessingTimes *times{nullptr};
     };
 
     /** \brief Clamped (open uniform) cubic B-spline of thesis §3.2.3 / docs/thesis.md §8 through the path's vertices as
@@ -90,6 +155,11 @@ namespace bgonav
         bool prune{true};
         bool tighten{true};  ///< only after pruning
         bool smooth{true};
+        /** \brief When not null, the time of each stage is added to it. */
+        PostProcessingTimes *times{nullptr};
+        /** \brief Distance that pruning's shortcuts, tightening's cuts and the spline's chords keep from invalid
+            states (resolvedClearanceMargin()); kAutoClearanceMargin picks one from the space information. */
+        double clearanceMargin{kAutoClearanceMargin};
     };
 
     /** \brief The BGO planners' pipeline on any path: greedyPrune(), tightenCorners(), clampedBSplineSmooth().
