@@ -16,6 +16,7 @@
 
 #include "bgonav/harness/BenchExperiment.h"
 #include "bgonav/harness/Commands.h"
+#include "bgonav/harness/Progress.h"
 #include "bgonav/world/Errors.h"
 
 namespace
@@ -73,19 +74,6 @@ namespace
         return buffer;
     }
 
-    std::string clock(double seconds)
-    {
-        if (!std::isfinite(seconds) || seconds < 0)
-            return "--:--";
-        const long s = std::lround(seconds);
-        char buffer[32];
-        if (s >= 3600)
-            std::snprintf(buffer, sizeof buffer, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-        else
-            std::snprintf(buffer, sizeof buffer, "%02ld:%02ld", s / 60, s % 60);
-        return buffer;
-    }
-
     /** On a terminal: one bar redrawn in place on stderr (planner, run, solved so far, elapsed, ETA). Otherwise (a
         file, a pipe, or CI set): one line per planner and none per run, so logs of batch jobs stay short. */
     class ProgressDisplay
@@ -138,7 +126,7 @@ namespace
             const std::size_t runsDone = e.runIndex + (e.kind == Kind::RunEnd ? 1 : 0);
             std::cerr << "\r\033[K[" << bar << "] " << format("%3.0f", 100.0 * fraction) << "%  " << e.planner << " ("
                       << e.plannerIndex + 1 << "/" << e.plannerCount << ") run " << runsDone << "/" << e.runCount
-                      << ", " << solved_ << " solved  " << clock(elapsed) << " elapsed, ETA " << clock(eta)
+                      << ", " << solved_ << " solved  " << bgonav::Progress::clock(elapsed) << " elapsed, ETA " << bgonav::Progress::clock(eta)
                       << std::flush;
         }
 

@@ -11,6 +11,7 @@
 #include "bgonav/harness/Commands.h"
 #include "bgonav/harness/JsonOutput.h"
 #include "bgonav/harness/PlanRunner.h"
+#include "bgonav/harness/ReplayHtml.h"
 #include "bgonav/harness/SvgWriter.h"
 #include "bgonav/world/Errors.h"
 #include "bgonav/world/Scenario.h"
@@ -26,6 +27,7 @@ namespace
         double timeLimit{5.0};
         std::string jsonFile;
         std::string svgFile;
+        std::string htmlFile;
         int svgRun{0};
         std::vector<std::string> params;
         bool quiet{false};
@@ -81,6 +83,23 @@ namespace
         svg.write(file);
     }
 
+    // Trees take most of a page's size: only the first runs keep theirs.
+    constexpr int kHtmlTreeRuns = 10;
+
+    void writeHtml(const std::string &file, const bgonav::Scenario &scenario, const bgonav::PlanRequest &request,
+                   const std::vector<bgonav::PlanResult> &results)
+    {
+        bgonav::harness::ReplayPage page(scenario, request.planner);
+        for (std::size_t i = 0; i < results.size(); ++i)
+        {
+            const std::string note = int(i) < kHtmlTreeRuns
+                                         ? request.planner + " exports no graph edges in its PlannerData"
+                                         : "only the first " + std::to_string(kHtmlTreeRuns) + " runs keep their tree";
+            page.addPlanRun(results[i], "run " + std::to_string(i) + ", seed " + std::to_string(results[i].seed), note);
+        }
+        page.write(file);
+    }
+
     void runPlan(const PlanOptions &options)
     {
         const bgonav::Scenario scenario = bgonav::loadScenario(options.scenarioFile);
@@ -103,7 +122,9 @@ namespace
         std::vector<bgonav::PlanResult> results;
         for (int i = 0; i < options.runs; ++i)
         {
-            request.keepTree = !options.svgFile.empty() && i == options.svgRun;
+            const bool svgTree = !options.svgFile.empty() && i == options.svgRun;
+            const bool htmlTree = !options.htmlFile.empty() && i < kHtmlTreeRuns;
+            request.keepTree = svgTree || htmlTree;
             results.push_back(runner.run(request, std::uint32_t(options.seed + i)));
             if (!options.quiet)
                 std::cout << runLine(std::size_t(i), results.back()) << std::endl;
@@ -125,6 +146,8 @@ namespace
         if (!options.svgFile.empty())
             writeSvg(options.svgFile, scenario, request, results[std::size_t(options.svgRun)],
                      std::size_t(options.svgRun));
+        if (!options.htmlFile.empty())
+            writeHtml(options.htmlFile, scenario, request, results);
 
         if (summary.solved == 0)
         {
@@ -158,6 +181,8 @@ void bgonav::addPlanCommand(CLI::App &app)
         ->capture_default_str();
     command->add_option("--json", options->jsonFile, "Write every run (path, status, figures) as JSON");
     command->add_option("--svg", options->svgFile, "Draw the map, the planner's tree and the path as SVG");
+    command->add_option("--html", options->htmlFile,
+                        "Write a self-contained HTML page of every run: map, path, the trees of the first runs");
     command->add_option("--svg-run", options->svgRun, "Which run the SVG shows")->capture_default_str();
     command->add_option("--param", options->params,
                         "Planner parameter key=value (repeatable); overrides the scenario's planner: block")

@@ -14,7 +14,10 @@
 
 #include "bgonav/harness/Commands.h"
 #include "bgonav/harness/JsonOutput.h"
+#include "bgonav/harness/Progress.h"
+#include "bgonav/harness/ReplayHtml.h"
 #include "bgonav/harness/SimRunner.h"
+#include "bgonav/harness/Simulation.h"
 #include "bgonav/harness/SvgWriter.h"
 #include "bgonav/world/Errors.h"
 
@@ -32,6 +35,7 @@ namespace
         double globalTime{5.0};
         std::string jsonFile;
         std::string svgFile;
+        std::string htmlFile;
         int svgRun{0};
         std::vector<std::string> sets;
         bool quiet{false};
@@ -162,6 +166,21 @@ namespace
         svg.write(file);
     }
 
+    /** Every run in one replay page, labelled with its index and seed. */
+    void writeHtml(const std::string &file, const bgonav::harness::SimRunner &runner,
+                   const std::vector<RunResult> &results)
+    {
+        const auto &sc = runner.scenario();
+        const auto &config = runner.localConfig();
+        bgonav::harness::ReplayPage page(sc.scenario, runner.request().global + " + " + config.preset);
+        const bgonav::harness::Simulation simulation(sc, runner.world());
+        for (std::size_t i = 0; i < results.size(); ++i)
+            page.addSimRun(results[i], simulation.moversForSeed(results[i].seed), sc.sim.dt,
+                           {config.danger_ranges, config.r1, config.r2},
+                           "run " + std::to_string(i) + ", seed " + std::to_string(results[i].seed));
+        page.write(file);
+    }
+
     void runSim(const SimOptions &options)
     {
         bgonav::harness::SimScenario scenario = bgonav::harness::loadSimScenario(options.scenarioFile);
@@ -181,12 +200,16 @@ namespace
 
         bgonav::harness::SimRunner runner(std::move(scenario), request);
         std::vector<RunResult> results;
+        bgonav::Progress progress("sim", std::size_t(options.runs));
         for (int i = 0; i < options.runs; ++i)
         {
             results.push_back(runner.run(std::uint64_t(options.seed + i)));
+            progress.clearLine();
             if (!options.quiet)
                 std::cout << runLine(i, results.back()) << std::endl;
+            progress.advance();
         }
+        progress.finish();
         const bgonav::harness::Summary s = bgonav::harness::summarize(results);
         std::cout << request.global << " + " << runner.localConfig().preset << " on " << options.scenarioFile << ": "
                   << s.successes << "/" << s.runs << " succeeded, " << s.failures << " failed (" << s.collisionRuns
@@ -217,6 +240,8 @@ namespace
         }
         if (!options.svgFile.empty())
             writeSvg(options.svgFile, runner, results[std::size_t(options.svgRun)]);
+        if (!options.htmlFile.empty())
+            writeHtml(options.htmlFile, runner, results);
     }
 }  // namespace
 
@@ -241,6 +266,9 @@ void bgonav::addSimCommand(CLI::App &app)
         ->capture_default_str();
     command->add_option("--json", options->jsonFile, "Write every run (metrics, trajectory, obstacles) as JSON");
     command->add_option("--svg", options->svgFile, "Draw map, global path, key points, flight and obstacles");
+    command->add_option("--html", options->htmlFile,
+                        "Write a self-contained replay page of every run (time slider, movers, danger ranges, "
+                        "sub-goal, speed / yaw rate / clearance plots)");
     command->add_option("--svg-run", options->svgRun, "Which run the SVG shows")->capture_default_str();
     command->add_option("--set", options->sets, "Controller parameter key=value (repeatable); overrides local:")
         ->take_all()

@@ -95,17 +95,29 @@ namespace bgonav::harness
         std::vector<double> stepMs;
 
         auto record = [&]() {
-            result.trajectory.push_back({t, pose.x, pose.y, pose.heading, v, w});
+            TrajectorySample sample{t, pose.x, pose.y, pose.heading, v, w};
             for (std::size_t i = 0; i < movers.size(); ++i)
                 result.obstacleTracks[i].push_back(movers[i].centre(t));
             const Eigen::Vector3d p(pose.x, pose.y, 0.0);
-            result.minStaticClearance = std::min(result.minStaticClearance, world_.distance(p) - radius);
+            const double staticClearance = world_.distance(p) - radius;
+            double dynamicClearance = kInf;
             for (const MovingObstacle &o : movers)
             {
                 const Eigen::Vector2d c = o.centre(t), h = o.halfExtents();
-                result.minDynamicClearance =
-                    std::min(result.minDynamicClearance, pointRectangleDistance(pose.position(), c - h, c + h) - radius);
+                dynamicClearance =
+                    std::min(dynamicClearance, pointRectangleDistance(pose.position(), c - h, c + h) - radius);
             }
+            result.minStaticClearance = std::min(result.minStaticClearance, staticClearance);
+            result.minDynamicClearance = std::min(result.minDynamicClearance, dynamicClearance);
+            sample.clearance = std::min(staticClearance, dynamicClearance);
+            result.trajectory.push_back(sample);
+        };
+        // The controller's view of the step taken from the last recorded sample.
+        auto recordControl = [&](const dwa::ControlOutput &out) {
+            TrajectorySample &last = result.trajectory.back();
+            last.subGoalX = out.subGoal.x();
+            last.subGoalY = out.subGoal.y();
+            last.zone = int(out.zone);
         };
         record();
 
@@ -148,6 +160,7 @@ namespace bgonav::harness
             const auto end = std::chrono::steady_clock::now();
             const double ms = std::chrono::duration<double, std::milli>(end - begin).count();
             stepMs.push_back(ms);
+            recordControl(out);
             result.localComputeTime += ms / 1000.0;
 
             // The vehicle, not the controller, enforces its limits.
@@ -188,6 +201,7 @@ namespace bgonav::harness
             t = double(step + 1) * dt;  // no drift from repeated addition
             ++result.steps;
             record();
+            recordControl(out);
 
             const bool inContact = hitStatic || std::any_of(moverContact.begin(), moverContact.end(),
                                                             [](char c) { return c != 0; });

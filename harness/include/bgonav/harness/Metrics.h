@@ -17,6 +17,12 @@ namespace bgonav::harness
         double heading{0.0};  ///< radians, not wrapped
         double v{0.0};
         double w{0.0};
+        /// what the controller aimed at and saw on the step taken from this sample (the last sample repeats
+        /// the step before it): for replays (ReplayHtml)
+        double subGoalX{0.0};
+        double subGoalY{0.0};
+        int zone{0};              ///< dwa::DangerZone as int: 0 safe, 1 controllable (r2 < d <= r1), 2 extreme
+        double clearance{0.0};    ///< m, UAV disc to the nearest static or moving box at this sample
     };
 
     /** \brief Sum of the distances between successive positions. */
