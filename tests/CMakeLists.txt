@@ -20,3 +20,12 @@ if(TARGET bgonav_reproduce_tests)
   add_dependencies(bgonav_reproduce_tests bgonav_cli)
   target_compile_definitions(bgonav_reproduce_tests PRIVATE BGONAV_CLI="$<TARGET_FILE:bgonav_cli>")
 endif()
+
+# The replay page in a real browser (tests/browser): headless Chromium; skipped (exit 77) when it is not installed.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND AND TARGET bgonav_cli)
+  add_test(NAME browser.replay_page
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/replay_browser_test.py
+            $<TARGET_FILE:bgonav_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(browser.replay_page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
+endif()
