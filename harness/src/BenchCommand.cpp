@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -17,6 +18,7 @@
 #include "bgonav/harness/BenchExperiment.h"
 #include "bgonav/harness/Commands.h"
 #include "bgonav/harness/Progress.h"
+#include "bgonav/harness/SvgPlot.h"
 #include "bgonav/world/Errors.h"
 
 namespace
@@ -35,6 +37,7 @@ namespace
         bool noSimplify{false};
         std::string progressProperties{"off"};
         std::string name;
+        std::string svgPrefix;
         bool quiet{false};
     };
 
@@ -139,6 +142,29 @@ namespace
         std::size_t solved_{0};
     };
 
+    /** PREFIX_time.svg, PREFIX_length.svg, PREFIX_solved.svg: the summary's figures as Planner Arena plots them. */
+    void writePlots(const std::string &prefix, const bgonav::BenchRequest &request,
+                    const std::vector<bgonav::BenchPlannerSummary> &summaries)
+    {
+        const std::string name = request.experimentName.empty()
+                                     ? std::filesystem::path(request.scenarioFile).stem().string()
+                                     : request.experimentName;
+        bgonav::SvgPlot time("time per run, " + name, "time (s)"), length("solution length of solved runs, " + name,
+                                                                           "length (m)");
+        bgonav::SvgPlot solved("solved runs, " + name, "solved (%)");
+        solved.setYRange(0.0, 100.0);
+        for (const auto &s : summaries)
+        {
+            time.addBox(s.planner, s.times);
+            length.addBox(s.planner, s.lengths);
+            solved.addBar(s.planner, s.runs ? 100.0 * double(s.solved) / double(s.runs) : 0.0,
+                          std::to_string(s.solved) + "/" + std::to_string(s.runs));
+        }
+        time.write(prefix + "_time.svg");
+        length.write(prefix + "_length.svg");
+        solved.write(prefix + "_solved.svg");
+    }
+
     void runBenchCommand(const BenchOptions &options)
     {
         bgonav::BenchRequest request;
@@ -180,6 +206,8 @@ namespace
             }
             std::cout << std::endl;
         }
+        if (!options.svgPrefix.empty())
+            writePlots(options.svgPrefix, request, summaries);
     }
 }  // namespace
 
@@ -220,6 +248,8 @@ void bgonav::addBenchCommand(CLI::App &app)
         ->capture_default_str()
         ->check(CLI::IsMember({"off", "on"}));
     command->add_option("--name", options->name, "Experiment name in the log (default: the scenario file's stem)");
+    command->add_option("--svg", options->svgPrefix,
+                        "Also draw PREFIX_time.svg, PREFIX_length.svg (box plots per planner) and PREFIX_solved.svg");
     command->add_flag("-q,--quiet", options->quiet, "No progress display on stderr");
     command->callback([options] { runBenchCommand(*options); });
 }

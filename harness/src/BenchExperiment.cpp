@@ -287,6 +287,7 @@ std::vector<bgonav::BenchPlannerSummary> bgonav::runBench(const BenchRequest &re
         std::vector<double> times, lengths, simplified;
         for (const auto &run : experiment.runs)
         {
+            summary.times.push_back(numberAt(run, "time REAL"));
             if (!(run.count("solved BOOLEAN") && run.at("solved BOOLEAN") == "1"))
                 continue;
             ++summary.solved;
@@ -298,6 +299,7 @@ std::vector<bgonav::BenchPlannerSummary> bgonav::runBench(const BenchRequest &re
         summary.medianTime = median(times);
         summary.medianLength = median(lengths);
         summary.medianSimplifiedLength = median(simplified);
+        summary.lengths = lengths;
         summaries.push_back(summary);
     }
     return summaries;

@@ -19,6 +19,7 @@
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/harness/Commands.h"
 #include "bgonav/harness/GitDescribe.h"
+#include "bgonav/harness/Progress.h"
 #include "bgonav/harness/Reproduce.h"
 #include "bgonav/world/Errors.h"
 
@@ -133,12 +134,19 @@ namespace bgonav::reproduce
         info.loadBefore = firstLine("/proc/loadavg");
 
         std::vector<Table> tables = thesisTables();
+        std::size_t totalRuns = 0;
+        for (const Table &t : tables)
+            totalRuns += t.rows.size() * std::size_t(t.simulated ? options.runsDynamic : options.runsStatic);
+        Progress bar("reproduce", totalRuns);
         for (Table &t : tables)
         {
-            runTable(t, options, t.simulated ? options.runsDynamic : options.runsStatic, &progress);
+            runTable(t, options, t.simulated ? options.runsDynamic : options.runsStatic, &progress, &bar);
             writeFigure(t, options, (fs::path(options.outDir) / "figures" / t.figure).string());
+            writePlots(t, (fs::path(options.outDir) / "figures").string());
+            bar.clearLine();
             progress << t.id << " done in " << t.wallSeconds << " s" << std::endl;
         }
+        bar.finish();
         info.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         info.loadAfter = firstLine("/proc/loadavg");
         info.cpuSeconds = processCpuSeconds();

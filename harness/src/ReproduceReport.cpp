@@ -219,6 +219,13 @@ namespace bgonav::reproduce
                 md << " compute time = global planning + the sum of every control step (wall clock).\n";
             }
             md << "\n![" << t.id << "](figures/" << t.figure << ")\n";
+            if (!t.plots.empty())
+            {
+                md << "\n";
+                for (const std::string &plot : t.plots)
+                    md << "<img src=\"figures/" << plot << "\" width=\"32%\" alt=\"" << t.id << " " << plot << "\">";
+                md << "\n";
+            }
         }
     }  // namespace
 

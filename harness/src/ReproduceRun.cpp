@@ -10,6 +10,7 @@
 
 #include "bgonav/harness/Metrics.h"
 #include "bgonav/harness/PlanRunner.h"
+#include "bgonav/harness/Progress.h"
 #include "bgonav/harness/Reproduce.h"
 #include "bgonav/harness/SimRunner.h"
 #include "bgonav/world/Scenario.h"
@@ -51,7 +52,8 @@ namespace bgonav::reproduce
         }
 
         void runPlanRow(Row &row, const PlanRunner &runner, const PlannerSettings &settings,
-                        const std::string &file, const Options &options, int runs)
+                        const std::string &file, const Options &options, int runs,
+                        Progress *bar)
         {
             PlanRequest request;
             request.planner = row.planner;
@@ -71,6 +73,8 @@ namespace bgonav::reproduce
             for (int i = 0; i < runs; ++i)
             {
                 PlanResult result = runner.run(request, std::uint32_t(options.seed + i));
+                if (bar)
+                    bar->advance();
                 // A path that fails the exact check is no solution: it counts as a failure.
                 if (!result.solved || !result.pathValid)
                 {
@@ -91,6 +95,8 @@ namespace bgonav::reproduce
             row.stats["time_ms"] = statOf(times);
             row.stats["length"] = statOf(lengths);
             row.stats["turn"] = statOf(turns);
+            row.samples["time_ms"] = times;
+            row.samples["length"] = lengths;
             row.counts["failures"] = failures;
             row.counts["invalid_paths"] = invalid;
             if (!solved.empty())
@@ -104,7 +110,8 @@ namespace bgonav::reproduce
             }
         }
 
-        void runSimRow(Row &row, const std::string &file, const Options &options, int runs)
+        void runSimRow(Row &row, const std::string &file, const Options &options, int runs,
+                        Progress *bar)
         {
             harness::SimRequest request;
             request.global = row.planner;
@@ -117,6 +124,8 @@ namespace bgonav::reproduce
             for (int i = 0; i < runs; ++i)
             {
                 harness::RunResult r = runner.run(std::uint64_t(options.seed + i));
+                if (bar)
+                    bar->advance();
                 failures += r.success ? 0 : 1;
                 collisionRuns += r.collisions > 0 ? 1 : 0;
                 timeouts += r.outcome == "timeout" ? 1 : 0;
@@ -140,6 +149,8 @@ namespace bgonav::reproduce
             row.stats["route_turn"] = statOf(routeTurns);
             row.stats["compute_ms"] = statOf(compute);
             row.stats["global_compute_ms"] = statOf(globalCompute);
+            row.samples["sim_time"] = simTimes;
+            row.samples["length"] = lengths;
             row.counts["failures"] = failures;
             row.counts["collision_runs"] = collisionRuns;
             row.counts["timeouts"] = timeouts;
@@ -179,7 +190,7 @@ namespace bgonav::reproduce
         return s;
     }
 
-    void runTable(Table &table, const Options &options, int runs, std::ostream *progress)
+    void runTable(Table &table, const Options &options, int runs, std::ostream *progress, Progress *bar)
     {
         const auto tableBegin = Clock::now();
         table.runs = runs;
@@ -191,8 +202,12 @@ namespace bgonav::reproduce
             for (Row &row : table.rows)
             {
                 const auto begin = Clock::now();
-                runPlanRow(row, runner, settings, file, options, runs);
+                if (bar)
+                    bar->setNote(table.id + " " + row.algorithm);
+                runPlanRow(row, runner, settings, file, options, runs, bar);
                 row.wallSeconds = secondsSince(begin);
+                if (bar)
+                    bar->clearLine();
                 if (progress)
                     *progress << table.id << " " << row.algorithm << ": " << runs << " runs, "
                               << row.counts["failures"] << " failures, " << row.wallSeconds << " s" << std::endl;
@@ -203,8 +218,12 @@ namespace bgonav::reproduce
             for (Row &row : table.rows)
             {
                 const auto begin = Clock::now();
-                runSimRow(row, file, options, runs);
+                if (bar)
+                    bar->setNote(table.id + " " + row.algorithm);
+                runSimRow(row, file, options, runs, bar);
                 row.wallSeconds = secondsSince(begin);
+                if (bar)
+                    bar->clearLine();
                 if (progress)
                     *progress << table.id << " " << row.algorithm << ": " << runs << " runs, "
                               << row.counts["failures"] << " failures, " << row.wallSeconds << " s" << std::endl;

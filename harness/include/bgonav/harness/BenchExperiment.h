@@ -74,6 +74,8 @@ namespace bgonav
         std::string planner;
         std::size_t runs{0}, solved{0};
         double medianTime{0.0}, medianLength{0.0}, medianSimplifiedLength{0.0};
+        std::vector<double> times;    ///< s, of every run (as Planner Arena's time box plot)
+        std::vector<double> lengths;  ///< of every solved run
     };
 
     /** \brief Runs the experiment with ompl::tools::Benchmark and writes OMPL's log to request.logFile.

@@ -9,6 +9,11 @@
 
 #include <Eigen/Core>
 
+namespace bgonav
+{
+    class Progress;
+}
+
 namespace bgonav::reproduce
 {
     /** \brief What `bgonav reproduce` runs and where it writes. */
@@ -67,6 +72,9 @@ namespace bgonav::reproduce
         std::vector<std::optional<double>> thesis;  ///< per column; nullopt where the thesis prints nothing
         std::map<std::string, Stat> stats;
         std::map<std::string, int> counts;
+        /** \brief Per-run values behind some of the stats (time_ms and length of T1-T3, sim_time and length of
+            T4-T6), for the box plots. */
+        std::map<std::string, std::vector<double>> samples;
         Drawing drawing;
         double wallSeconds{0.0};
     };
@@ -86,6 +94,7 @@ namespace bgonav::reproduce
         std::size_t proposed{0};  ///< index of the thesis's proposed algorithm (ratios are against it)
         std::vector<std::string> notes;  ///< what differs from the thesis and why
         std::string figure;              ///< file name under figures/
+        std::vector<std::string> plots;  ///< box plots and bar charts under figures/ (writePlots)
         double wallSeconds{0.0};
     };
 
@@ -95,7 +104,11 @@ namespace bgonav::reproduce
 
     /** \brief Runs every row of a table with runs runs (seeds seed .. seed+runs-1) from the maps folder and
         fills stats, counts and the drawing. Progress lines go to progress (may be null). */
-    void runTable(Table &table, const Options &options, int runs, std::ostream *progress);
+    void runTable(Table &table, const Options &options, int runs, std::ostream *progress, Progress *bar = nullptr);
+
+    /** \brief Writes the table's plots into figuresDir (box plots of the per-run samples, a bar chart of the
+        successes per algorithm) and lists them in table.plots. */
+    void writePlots(Table &table, const std::string &figuresDir);
 
     /** \brief Writes figures/<table.figure>: the scenario and every algorithm's representative run. */
     void writeFigure(const Table &table, const Options &options, const std::string &file);
