@@ -29,3 +29,11 @@ if(Python3_Interpreter_FOUND AND TARGET bgonav_cli)
             $<TARGET_FILE:bgonav_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(browser.replay_page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS browser)
 endif()
+
+# A benchmark campaign on a single-node Slurm started by the test (tests/cluster): needs root, slurm-wlm and munge;
+# skipped (exit 77) without them.
+if(TARGET bgonav_cli)
+  add_test(NAME cluster.slurm_campaign
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_campaign_test.sh $<TARGET_FILE:bgonav_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cluster.slurm_campaign PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS cluster)
+endif()
