@@ -45,6 +45,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -59,10 +60,12 @@
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/util/Console.h>
 
+#include "AnytimePlot.h"
 #include "AnytimeProblems.h"
 #include "BenchmarkProvenance.h"
 #include "BenchmarkStats.h"
 #include "bgonav/harness/BenchSetup.h"
+#include "bgonav/harness/Progress.h"
 #include "bgonav/ompl_plugins/BGORRTConnect.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -311,7 +314,7 @@ namespace
     {
         std::cerr << "anytime_benchmark: " << error
                   << "\nusage: anytime_benchmark [--runs N] [--budget S] [--seed S] [--quick] [--problem TEXT] "
-                     "[--one-shot-only] [--held-out | --validation | --3d] [--bgo-param KEY=VALUE]... [--out FILE.md]\n";
+                     "[--one-shot-only] [--held-out | --validation | --3d] [--bgo-param KEY=VALUE]... [--out FILE.md] [--svg PREFIX]\n";
         return 2;
     }
 } // namespace
@@ -322,7 +325,7 @@ int main(int argc, char **argv)
     double budget = 5.0;
     std::uint32_t seed = 1;
     bool quick = false;
-    std::string outFile, problemFilter;
+    std::string outFile, problemFilter, svgPrefix;
     bool oneShotOnly = false, heldOut = false, validation = false, voxels = false;
     std::vector<std::string> bgoAssignments;
     for (int i = 1; i < argc; ++i)
@@ -339,6 +342,8 @@ int main(int argc, char **argv)
             seed = std::uint32_t(std::atol(argv[++i]));
         else if (arg == "--out" && hasValue)
             outFile = argv[++i];
+        else if (arg == "--svg" && hasValue)
+            svgPrefix = argv[++i];
         else if (arg == "--problem" && hasValue)
             problemFilter = argv[++i];
         else if (arg == "--one-shot-only")
@@ -362,6 +367,9 @@ int main(int argc, char **argv)
         return usage("--budget must be positive");
     if (seed < 1)
         return usage("--seed must be at least 1");
+    if (!svgPrefix.empty() &&
+        !std::filesystem::is_directory(std::filesystem::absolute(svgPrefix).parent_path()))
+        return usage("--svg " + svgPrefix + ": the folder of the figures does not exist");
     bgonav::ParamMap bgoParams;
     try
     {
@@ -433,13 +441,14 @@ int main(int argc, char **argv)
                                          [](const Config &c) { return c.kind == Kind::Anytime && !isBgo(c); }),
                           configs.end());
         std::vector<std::vector<Run>> results(configs.size());
+        bgonav::Progress progress(problem.label, std::size_t(runs));
         for (int r = 0; r < runs; ++r)
         {
-            std::cerr << "\r" << problem.label << ": run " << r + 1 << "/" << runs << std::flush;
             for (std::size_t c = 0; c < configs.size(); ++c)
                 results[c].push_back(runOnce(problem, configs[c], seed + std::uint32_t(r), budget));
+            progress.advance();
         }
-        std::cerr << std::endl;
+        progress.finish();
 
         double best = kInf;
         std::string bestSource;
@@ -498,6 +507,20 @@ int main(int argc, char **argv)
                << (c ? ratio(s.reachedMedian, bgo.reachedMedian) : "1") << " | "
                << (c ? ratio(s.missesInfMedian, bgo.missesInfMedian) : "1") << " | " << fmt("%.1f", 1e3 * s.firstTime)
                << " | " << fmt("%.3f", s.firstRatio) << " | " << fmt("%.3f", s.finalRatio) << " |\n";
+        }
+        if (!svgPrefix.empty())
+        {
+            const std::string file = svgPrefix + "_" + bgonav::benchmark::fileSlug(problem.label) + ".svg";
+            std::vector<std::string> labels;
+            std::vector<std::vector<double>> times;
+            for (std::size_t c = 0; c < configs.size(); ++c)
+                labels.push_back(configs[c].label), times.push_back(summaries[c].timesToWithin);
+            bgonav::benchmark::writeWithinPlot(file, problem.label + ": runs within 5 % of the best length", labels,
+                                               times, budget);
+            // the figure's address as seen from the markdown file
+            const auto mdDir = std::filesystem::absolute(outFile.empty() ? "." : outFile).parent_path();
+            md << "\n![" << problem.label << "](" << std::filesystem::proximate(std::filesystem::absolute(file), mdDir).string()
+               << ")\n";
         }
         // Each BGO-RRT-Connect row against every OMPL row. Ahead = strictly lower median time to 5 %; with misses
         // as ∞, two ∞ medians are no lead.

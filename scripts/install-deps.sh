@@ -11,7 +11,13 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   python3 sqlite3
+  python3-matplotlib  # ompl_benchmark_statistics -p (Planner Arena plots; docs/plots.md)
 )
+# Only for the browser test of the replay page (tests/browser) and the Slurm / GNU parallel campaign test
+# (tests/cluster); those tests skip without them. `install-deps.sh --no-test-tools` leaves them out.
+if [ "${1:-}" != "--no-test-tools" ]; then
+  packages+=(chromium slurm-wlm munge parallel)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -42,8 +42,9 @@ namespace bgonav
             return buffer;
         }
 
-        /** Round ticks (1, 2, 5 times a power of ten) covering [low, high], about five of them. */
-        std::vector<double> niceTicks(double low, double high, double &step)
+        /** Round ticks (1, 2, 5 times a power of ten) covering [low, high], about five of them; on a log axis
+            (decades) whole powers of ten only. */
+        std::vector<double> niceTicks(double low, double high, double &step, bool decades = false)
         {
             const double raw = (high - low) / 5.0;
             const double power = std::pow(10.0, std::floor(std::log10(raw)));
@@ -54,6 +55,8 @@ namespace bgonav
                     step = m * power;
                     break;
                 }
+            if (decades)
+                step = std::max(1.0, std::ceil(raw));
             std::vector<double> ticks;
             for (double t = std::ceil(low / step - 1e-9) * step; t <= high + 1e-9 * step; t += step)
                 ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
@@ -135,6 +138,8 @@ namespace bgonav
     {
         // Data ranges: y over every finite value (positive ones on a log axis), x over the lines' points.
         auto usable = [&](double v) { return std::isfinite(v) && (!logY_ || v > 0.0); };
+        auto usableX = [&](double x) { return std::isfinite(x) && (!logX_ || x > 0.0); };
+        auto axisX = [&](double x) { return logX_ ? std::log10(x) : x; };
         double lo = std::numeric_limits<double>::infinity(), hi = -lo, xLo = lo, xHi = -lo;
         for (const Item &item : items_)
         {
@@ -142,9 +147,9 @@ namespace bgonav
                 if (usable(v))
                     lo = std::min(lo, v), hi = std::max(hi, v);
             for (const auto &p : item.points)
-                if (usable(p.second) && std::isfinite(p.first))
-                    lo = std::min(lo, p.second), hi = std::max(hi, p.second), xLo = std::min(xLo, p.first),
-                    xHi = std::max(xHi, p.first);
+                if (usable(p.second) && usableX(p.first))
+                    lo = std::min(lo, p.second), hi = std::max(hi, p.second), xLo = std::min(xLo, axisX(p.first)),
+                    xHi = std::max(xHi, axisX(p.first));
         }
         if (fixedRange_)
             lo = yLow_, hi = yHigh_;
@@ -167,7 +172,7 @@ namespace bgonav
 
         const double plotW = kWidth - kLeft - kRight, plotH = kHeight - kTop - kBottom;
         auto Y = [&](double v) { return kTop + plotH * (aHi - axis(v)) / (aHi - aLo); };
-        auto X = [&](double x) { return kLeft + plotW * (x - xLo) / (xHi - xLo); };
+        auto X = [&](double x) { return kLeft + plotW * (axisX(x) - xLo) / (xHi - xLo); };  // xLo, xHi on the axis
         const double slot = items_.empty() ? plotW : plotW / double(items_.size());
         auto slotX = [&](std::size_t i) { return kLeft + slot * (double(i) + 0.5); };
 
@@ -179,7 +184,7 @@ namespace bgonav
           << "</text>\n";
         // y ticks and grid
         double step = 1.0;
-        const std::vector<double> ticks = niceTicks(aLo, aHi, step);
+        const std::vector<double> ticks = niceTicks(aLo, aHi, step, logY_);
         for (double t : ticks)
         {
             const double y = kTop + plotH * (aHi - t) / (aHi - aLo);
@@ -249,7 +254,7 @@ namespace bgonav
             {
                 s << "<polyline class=\"line\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.8\" points=\"";
                 for (const auto &p : item.points)
-                    if (usable(p.second) && std::isfinite(p.first))
+                    if (usable(p.second) && usableX(p.first))
                         s << num(X(p.first)) << "," << num(Y(std::clamp(p.second, lo, hi))) << " ";
                 s << "\"/>\n";
                 const double ly = kTop + 14.0 + 14.0 * double(i);
@@ -261,13 +266,18 @@ namespace bgonav
         if (kind_ == Kind::Line)
         {
             double xStep = 1.0;
-            for (double t : niceTicks(xLo, xHi, xStep))
-                s << "<text x=\"" << num(X(t)) << "\" y=\"" << kTop + plotH + 16 << "\" text-anchor=\"middle\">"
-                  << tickText(t, xStep) << "</text>\n";
+            for (double t : niceTicks(xLo, xHi, xStep, logX_))
+            {
+                const double x = kLeft + plotW * (t - xLo) / (xHi - xLo);
+                const std::string label = logX_ ? tickText(std::pow(10.0, t), std::min(1.0, std::pow(10.0, t)))
+                                                : tickText(t, xStep);
+                s << "<text x=\"" << num(x) << "\" y=\"" << kTop + plotH + 16 << "\" text-anchor=\"middle\">"
+                  << label << "</text>\n";
+            }
         }
         if (!xLabel_.empty())
             s << "<text x=\"" << kLeft + plotW / 2 << "\" y=\"" << kHeight - 8 << "\" text-anchor=\"middle\">"
-              << escape(xLabel_) << "</text>\n";
+              << escape(xLabel_) << (logX_ ? " (log scale)" : "") << "</text>\n";
         s << "</svg>\n";
         return s.str();
     }

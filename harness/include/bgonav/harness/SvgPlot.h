@@ -40,6 +40,8 @@ namespace bgonav
         void setYRange(double low, double high);
         /** \brief Logarithmic y axis (positive values only; others are left out). */
         void setLogY(bool logY) { logY_ = logY; }
+        /** \brief Logarithmic x axis of a line chart (points with x <= 0 are left out). */
+        void setLogX(bool logX) { logX_ = logX; }
 
         std::string svg() const;
         void write(const std::string &file) const;
@@ -64,7 +66,7 @@ namespace bgonav
         std::string title_, yLabel_, xLabel_;
         Kind kind_{Kind::None};
         std::vector<Item> items_;
-        bool fixedRange_{false}, logY_{false};
+        bool fixedRange_{false}, logY_{false}, logX_{false};
         double yLow_{0.0}, yHigh_{1.0};
     };
 }  // namespace bgonav
