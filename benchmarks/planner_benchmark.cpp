@@ -32,6 +32,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "BenchmarkStats.h"
+#include "bgonav/harness/Progress.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
 #include "bgonav/world/OccupancyGrid.h"
@@ -226,8 +227,9 @@ namespace
         }
         og::PathSimplifier simplifier(si);
         std::vector<Row> rows(configs.size());
+        bgonav::Progress progress(problem.name, std::size_t(runs) * configs.size());
         for (int r = 0; r < runs; ++r)
-            for (std::size_t c = 0; c < configs.size(); ++c)
+            for (std::size_t c = 0; c < configs.size(); ++c, progress.advance())
             {
                 Row &row = rows[c];
                 const Slot &slot = slots[c];
@@ -259,6 +261,7 @@ namespace
                 if (!pathExactlyFree(path, problem))
                     ++row.invalid;
             }
+        progress.finish();
         if (print)
             for (std::size_t c = 0; c < configs.size(); ++c)
             {

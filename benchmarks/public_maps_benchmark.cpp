@@ -44,6 +44,7 @@
 #include "BenchmarkProvenance.h"
 #include "BenchmarkStats.h"
 #include "GridPathAudit.h"
+#include "bgonav/harness/Progress.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -356,7 +357,8 @@ int main(int argc, char **argv)
             const double limit = isLattice(planner) ? latticeTimeLimit : timeLimit;
             Tally raw, simplified;
             const auto plannerBegin = std::chrono::steady_clock::now();
-            for (std::size_t k = 0; k < problems.size(); ++k)
+            bgonav::Progress progress(set.label + " " + planner, problems.size());
+            for (std::size_t k = 0; k < problems.size(); ++k, progress.advance())
             {
                 const Problem &p = problems[k];
                 const Eigen::Vector2d s = bgonav::movingAiCellCenter(grid, p.sx, p.sy);
@@ -395,6 +397,7 @@ int main(int argc, char **argv)
                 all.times.insert(all.times.end(), tally->times.begin(), tally->times.end());
                 all.ratios.insert(all.ratios.end(), tally->ratios.begin(), tally->ratios.end());
             }
+            progress.finish();
             std::cerr << "  " << planner << ": " << raw.success << "/" << problems.size() << " in "
                       << fmt("%.0f", std::chrono::duration<double>(std::chrono::steady_clock::now() - plannerBegin)
                                          .count())

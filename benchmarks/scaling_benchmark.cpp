@@ -37,6 +37,7 @@
 #include "BenchmarkProvenance.h"
 #include "BenchmarkStats.h"
 #include "HeapCounter.h"
+#include "bgonav/harness/Progress.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/world/OccupancyGrid.h"
@@ -276,7 +277,8 @@ int main(int argc, char **argv)
             const int count = planner == "astar" ? 1 : runs;  // A* is deterministic
             std::vector<double> times, peaks, heaps, vertices;
             Row row{family, size, planner, x, problem.scenario.boxes.size()};
-            for (int r = 0; r < count; ++r)
+            bgonav::Progress progress(family + " " + size + " " + planner, std::size_t(count));
+            for (int r = 0; r < count; ++r, progress.advance())
             {
                 const Measurement m = measure(problem, planner, timeLimit, std::uint32_t(1 + r));
                 ++row.runs;
@@ -288,6 +290,7 @@ int main(int argc, char **argv)
                 heaps.push_back(m.heapMB);
                 vertices.push_back(m.vertices);
             }
+            progress.finish();
             row.time = median(times);
             row.peak = median(peaks);
             row.heap = median(heaps);

@@ -12,6 +12,7 @@
 
 #include <ompl/util/Console.h>
 
+#include "bgonav/harness/Progress.h"
 #include "bgonav/harness/Metrics.h"
 #include "bgonav/harness/SimRunner.h"
 #include "bgonav/world/Errors.h"
@@ -38,12 +39,15 @@ namespace
         std::vector<RunResult> results;
         Row row;
         row.label = global + " + " + local;
+        bgonav::Progress progress(row.label, std::size_t(runs));
         for (int i = 0; i < runs; ++i)
         {
             results.push_back(runner.run(seed + std::uint64_t(i)));
             row.meanSteps += results.back().steps;
             row.meanMinClearance += results.back().minClearance();
+            progress.advance();
         }
+        progress.finish();
         row.summary = summarize(results);
         row.meanSteps /= runs;
         row.meanMinClearance /= runs;

@@ -38,6 +38,7 @@
 #include "BenchmarkProvenance.h"
 #include "BenchmarkStats.h"
 #include "VoxelProblems.h"
+#include "bgonav/harness/Progress.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -277,7 +278,8 @@ int main(int argc, char **argv)
             const bool simplify = planner == "rrt-connect";
             Tally raw, simplified;
             const auto t0 = std::chrono::steady_clock::now();
-            for (std::size_t k = 0; k < set.problems.size(); ++k)
+            bgonav::Progress progress(set.label + " " + planner, set.problems.size());
+            for (std::size_t k = 0; k < set.problems.size(); ++k, progress.advance())
             {
                 Problem &p = set.problems[k];
                 const Query q = runQuery(*set.scenario, world, p, planner, lattice ? astarLimit : timeLimit,
@@ -292,6 +294,7 @@ int main(int argc, char **argv)
             table << raw.row(set.label, planner);
             if (simplify)
                 table << simplified.row(set.label, planner + " + simplify");
+            progress.finish();
             std::cerr << "  " << planner << ": " << raw.success << "/" << set.problems.size() << " in "
                       << fmt("%.0f", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count())
                       << " s" << std::endl;
