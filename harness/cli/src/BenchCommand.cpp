@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -17,6 +18,8 @@
 #include "bgonav/harness/BenchExperiment.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/harness/Commands.h"
+#include "bgonav/harness/Progress.h"
+#include "bgonav/harness/SvgPlot.h"
 #include "bgonav/world/Errors.h"
 
 namespace
@@ -35,6 +38,7 @@ namespace
         bool noSimplify{false};
         std::string progressProperties{"off"};
         std::string name;
+        std::string svgPrefix;
         bool quiet{false};
     };
 
@@ -71,19 +75,6 @@ namespace
     {
         char buffer[64];
         std::snprintf(buffer, sizeof buffer, pattern, value);
-        return buffer;
-    }
-
-    std::string clock(double seconds)
-    {
-        if (!std::isfinite(seconds) || seconds < 0)
-            return "--:--";
-        const long s = std::lround(seconds);
-        char buffer[32];
-        if (s >= 3600)
-            std::snprintf(buffer, sizeof buffer, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-        else
-            std::snprintf(buffer, sizeof buffer, "%02ld:%02ld", s / 60, s % 60);
         return buffer;
     }
 
@@ -139,7 +130,7 @@ namespace
             const std::size_t runsDone = e.runIndex + (e.kind == Kind::RunEnd ? 1 : 0);
             std::cerr << "\r\033[K[" << bar << "] " << format("%3.0f", 100.0 * fraction) << "%  " << e.planner << " ("
                       << e.plannerIndex + 1 << "/" << e.plannerCount << ") run " << runsDone << "/" << e.runCount
-                      << ", " << solved_ << " solved  " << clock(elapsed) << " elapsed, ETA " << clock(eta)
+                      << ", " << solved_ << " solved  " << bgonav::Progress::clock(elapsed) << " elapsed, ETA " << bgonav::Progress::clock(eta)
                       << std::flush;
         }
 
@@ -151,6 +142,29 @@ namespace
         Clock::time_point lastDraw_{};
         std::size_t solved_{0};
     };
+
+    /** PREFIX_time.svg, PREFIX_length.svg, PREFIX_solved.svg: the summary's figures as Planner Arena plots them. */
+    void writePlots(const std::string &prefix, const bgonav::BenchRequest &request,
+                    const std::vector<bgonav::BenchPlannerSummary> &summaries)
+    {
+        const std::string name = request.experimentName.empty()
+                                     ? std::filesystem::path(request.scenarioFile).stem().string()
+                                     : request.experimentName;
+        bgonav::SvgPlot time("time per run, " + name, "time (s)"), length("solution length of solved runs, " + name,
+                                                                           "length (m)");
+        bgonav::SvgPlot solved("solved runs, " + name, "solved (%)");
+        solved.setYRange(0.0, 100.0);
+        for (const auto &s : summaries)
+        {
+            time.addBox(s.planner, s.times);
+            length.addBox(s.planner, s.lengths);
+            solved.addBar(s.planner, s.runs ? 100.0 * double(s.solved) / double(s.runs) : 0.0,
+                          std::to_string(s.solved) + "/" + std::to_string(s.runs));
+        }
+        time.write(prefix + "_time.svg");
+        length.write(prefix + "_length.svg");
+        solved.write(prefix + "_solved.svg");
+    }
 
     void runBenchCommand(const BenchOptions &options)
     {
@@ -192,6 +206,8 @@ namespace
             }
             std::cout << std::endl;
         }
+        if (!options.svgPrefix.empty())
+            writePlots(options.svgPrefix, request, summaries);
     }
 }  // namespace
 
@@ -232,6 +248,8 @@ void bgonav::addBenchCommand(CLI::App &app)
         ->capture_default_str()
         ->check(CLI::IsMember({"off", "on"}));
     command->add_option("--name", options->name, "Experiment name in the log (default: the scenario file's stem)");
+    command->add_option("--svg", options->svgPrefix,
+                        "Also draw PREFIX_time.svg, PREFIX_length.svg (box plots per planner) and PREFIX_solved.svg");
     command->add_flag("-q,--quiet", options->quiet, "No progress display on stderr");
     command->callback([options] { runBenchCommand(*options); });
 }

@@ -20,6 +20,7 @@
 #include "bgonav/harness/OutputFile.h"
 #include "bgonav/harness/Commands.h"
 #include "bgonav/harness/GitDescribe.h"
+#include "bgonav/harness/Progress.h"
 #include "bgonav/harness/Reproduce.h"
 #include "bgonav/world/Errors.h"
 
@@ -134,14 +135,23 @@ namespace bgonav::reproduce
         info.loadBefore = firstLine("/proc/loadavg");
 
         std::vector<Table> tables = thesisTables();
+        std::size_t totalRuns = 0;
+        for (const Table &t : tables)
+            totalRuns += t.rows.size() * std::size_t(t.simulated ? options.runsDynamic : options.runsStatic);
+        Progress bar("reproduce", totalRuns);
         for (Table &t : tables)
         {
-            runTable(t, options, t.simulated ? options.runsDynamic : options.runsStatic, &progress);
+            runTable(t, options, t.simulated ? options.runsDynamic : options.runsStatic, &progress, &bar);
+            bar.clearLine();
             progress << t.id << " done in " << t.wallSeconds << " s" << std::endl;
         }
+        bar.finish();
         // Every output once every table has run: a failed run leaves the files of the last one as they were.
         for (const Table &t : tables)
+        {
             writeFigure(t, options, (fs::path(options.outDir) / "figures" / t.figure).string());
+            writePlots(t, (fs::path(options.outDir) / "figures").string());
+        }
         info.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         info.loadAfter = firstLine("/proc/loadavg");
         info.cpuSeconds = processCpuSeconds();

@@ -268,6 +268,7 @@ std::vector<bgonav::BenchPlannerSummary> bgonav::runBench(const BenchRequest &re
         std::vector<double> times, lengths, simplified;
         for (const auto &run : experiment.runs)
         {
+            summary.times.push_back(numberAt(run, "time REAL"));
             if (!(run.count("solved BOOLEAN") && run.at("solved BOOLEAN") == "1"))
                 continue;
             ++summary.solved;
@@ -279,6 +280,7 @@ std::vector<bgonav::BenchPlannerSummary> bgonav::runBench(const BenchRequest &re
         summary.medianTime = median(times);
         summary.medianLength = median(lengths);
         summary.medianSimplifiedLength = median(simplified);
+        summary.lengths = lengths;
         summaries.push_back(summary);
     }
     return summaries;
