@@ -54,6 +54,15 @@ namespace bgonav::dwa
                 add("clearance_cap", Kind::NonNegative, &Config::clearance_cap);
                 add("heading_lookahead", Kind::NonNegative, &Config::heading_lookahead);
                 add("mover_uncertainty", Kind::NonNegative, &Config::mover_uncertainty);
+                add("stop_dwell", Kind::NonNegative, &Config::stop_dwell);
+                add("spacetime_cell", Kind::NonNegative, &Config::spacetime_cell);
+                add("spacetime_pad", Kind::NonNegative, &Config::spacetime_pad);
+                add("spacetime_horizon", Kind::Positive, &Config::spacetime_horizon);
+                add("spacetime_step", Kind::Positive, &Config::spacetime_step);
+                add("spacetime_margin", Kind::NonNegative, &Config::spacetime_margin);
+                add("spacetime_replan", Kind::Positive, &Config::spacetime_replan);
+                add("spacetime_lookahead", Kind::Positive, &Config::spacetime_lookahead);
+                add("spacetime_goal_hold", Kind::NonNegative, &Config::spacetime_goal_hold);
                 add("r1", Kind::Positive, &Config::r1);
                 add("r2", Kind::NonNegative, &Config::r2);
                 add("reach_radius", Kind::Positive, &Config::reach_radius);
@@ -84,7 +93,8 @@ namespace bgonav::dwa
                 {"yield_to_movers", &Config::yield_to_movers},
                 {"turn_speed_cap", &Config::turn_speed_cap},
                 {"least_bad_fallback", &Config::least_bad_fallback},
-                {"safe_stop_movers", &Config::safe_stop_movers}};
+                {"safe_stop_movers", &Config::safe_stop_movers},
+                {"spacetime_layer", &Config::spacetime_layer}};
             return table;
         }
 
@@ -164,6 +174,7 @@ namespace bgonav::dwa
             c.mover_prediction = MoverPrediction::ConstantVelocity;
             c.safe_stop_movers = false;
             c.yield_to_movers = false;
+            c.spacetime_layer = false;
             return c;
         }
         if (name == "apf")
@@ -172,6 +183,7 @@ namespace bgonav::dwa
             c.danger_ranges = false;
             c.replan_advance = false;
             c.angular_change_weight = 0.0;
+            c.spacetime_layer = false;
             return c;
         }
         throw InputError("", "local", "unknown local planner preset '" + name + "' (expected dwa, ea-dwa or apf)");
@@ -281,6 +293,14 @@ namespace bgonav::dwa
         if (c.collision_margin >= c.effectiveClearanceCap())
             throw InputError(file, "collision_margin", "expected collision_margin < the clearance cap (" +
                                                            text(c.effectiveClearanceCap()) + ")");
+        if (c.spacetime_step > c.spacetime_horizon)
+            throw InputError(file, "spacetime_step", "expected spacetime_step <= spacetime_horizon = " +
+                                                         text(c.spacetime_horizon) + ", got " + text(c.spacetime_step));
+        if (c.spacetime_horizon / c.spacetime_step > 5000.0)
+            throw InputError(file, "spacetime_step", "more than 5000 forecast instants per spacetime_horizon");
+        if (c.spacetime_cell > 0.0 && c.spacetime_cell < 0.05)
+            throw InputError(file, "spacetime_cell", "expected 0 (automatic) or a cell of at least 0.05 m, got " +
+                                                         text(c.spacetime_cell));
         if (c.dt > c.horizon)
             throw InputError(file, "dt", "expected dt <= horizon = " + text(c.horizon) + ", got " + text(c.dt));
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "bgonav/dwa/Geometry2D.h"
 #include "bgonav/dwa/KeyPoints.h"
@@ -10,7 +11,11 @@
 namespace bgonav::dwa
 {
     DwaController::DwaController(const Config &config, const ClearanceSource &statics)
-      : LocalPlanner(config, statics), generator_(config_, statics), movers_(config_), governor_(config_)
+      : LocalPlanner(config, statics)
+      , generator_(config_, statics)
+      , movers_(config_)
+      , governor_(config_)
+      , spacetime_(config_, statics)
     {
         // Cheap critics first; a zero weight leaves a critic out, as DWB skips scale 0.
         if (config_.velocity_weight > 0.0)
@@ -63,6 +68,9 @@ namespace bgonav::dwa
         has_previous_ = false;
         has_origin_ = false;
         movers_.reset();
+        steps_taken_ = 0;
+        plan_time_ = -1.0;
+        plan_ = SpaceTimePlan{};
     }
 
     std::size_t DwaController::sampleWindow(const UavState &state, const VelocityWindow &window)
@@ -125,8 +133,247 @@ namespace bgonav::dwa
         return slowest;
     }
 
+    DwaController::DangerStage DwaController::assessDanger(const UavState &state,
+                                                           const std::vector<PerceivedObstacle> &movers)
+    {
+        DangerStage stage;
+        stage.danger = governor_.assess(state, movers);
+        if (stage.danger.zone == DangerZone::Extreme)
+        {
+            // "Replan toward the next waypoint": once per entry into the zone, skip the current sub-goal
+            // when the straight way to the next key point is statically free for the UAV's disc.
+            if (!in_extreme_)
+            {
+                stop_pending_ = true;
+                if (config_.replan_advance && !tracker_.atLast() &&
+                    segmentKeepsClearance(state.position(), tracker_.next(), statics_,
+                                          config_.radius + config_.collision_margin, config_.keypoint_check_step))
+                    stage.replanned = tracker_.advance();
+            }
+            in_extreme_ = true;
+        }
+        else
+        {
+            in_extreme_ = false;
+            stop_pending_ = false;
+        }
+        // Stopped once in this entry: go on at the controllable zone's speed toward the (re-targeted) sub-goal.
+        if (stop_pending_ && state.v <= 0.0)
+            stop_pending_ = false;
+        stage.windowZone = stage.danger.zone == DangerZone::Extreme && !stop_pending_ ? DangerZone::Controllable
+                                                                                      : stage.danger.zone;
+        return stage;
+    }
+
+    CriticContext DwaController::makeContext(const UavState &state, const std::vector<PerceivedObstacle> &movers,
+                                             double &layerCap)
+    {
+        const Eigen::Vector2d position = state.position();
+        CriticContext context;
+        context.state = state;
+        context.subGoal = tracker_.current();
+        const Eigen::Vector2d legStart = tracker_.index() > 0 ? tracker_.keyPoints()[tracker_.index() - 1] : origin_;
+        context.route.reserve(tracker_.keyPoints().size() + 3 - tracker_.index());
+        context.route.push_back(legStart);
+        for (std::size_t i = tracker_.index(); i < tracker_.keyPoints().size(); ++i)
+            context.route.push_back(tracker_.keyPoints()[i]);
+        layerCap = config_.spacetime_layer ? applySpaceTimeLayer(state, movers, context)
+                                           : std::numeric_limits<double>::infinity();
+        const Eigen::Vector2d start = context.route.front();
+        const Eigen::Vector2d leg = context.subGoal - ((context.subGoal - start).norm() > 1e-9 ? start : position);
+        context.pathHeading = leg.squaredNorm() > 0.0 ? std::atan2(leg.y(), leg.x()) : state.heading;
+        const Eigen::Vector2d sight = context.subGoal - position;
+        context.lineOfSightHeading = sight.squaredNorm() > 0.0 ? std::atan2(sight.y(), sight.x()) : state.heading;
+        return context;
+    }
+
+    double DwaController::applySpaceTimeLayer(const UavState &state, const std::vector<PerceivedObstacle> &movers,
+                                              CriticContext &context)
+    {
+        constexpr double kNoCap = std::numeric_limits<double>::infinity();
+        const double now = static_cast<double>(steps_taken_) * config_.dt;
+        if (movers.empty())
+        {
+            plan_time_ = -1.0;  // nothing to wait for: the DWA alone
+            return kNoCap;
+        }
+        const Eigen::Vector2d target = tracker_.current();
+        const bool due = plan_time_ < 0.0 || now - plan_time_ >= config_.spacetime_replan - 1e-9 ||
+                         plan_sub_goal_ != tracker_.index() || (plan_target_ - target).squaredNorm() > 1e-12;
+        if (due)
+        {
+            const auto instants = static_cast<std::size_t>(std::ceil(config_.spacetime_horizon / config_.spacetime_step)) + 1;
+            movers_.forecast(movers, config_.spacetime_step, instants, plan_forecasts_);
+            plan_ = spacetime_.plan(state.position(), std::max(0.0, state.v), target, plan_forecasts_);
+            plan_time_ = now;
+            plan_sub_goal_ = tracker_.index();
+            plan_target_ = target;
+        }
+        if (!plan_.found)
+            return kNoCap;
+        const double elapsed = now - plan_time_;
+        const double ahead = elapsed + config_.spacetime_lookahead;
+        const Eigen::Vector2d position = state.position();
+        const Eigen::Vector2d carrot = plan_.positionAt(ahead);
+        if (plan_.waitingAt(elapsed) && plan_.waitingAt(ahead))
+        {
+            // Wait where the plan waits, facing the way it will go.
+            Eigen::Vector2d next = carrot;
+            for (const TimedWaypoint &w : plan_.waypoints)
+                if (w.time > ahead && (w.position - carrot).squaredNorm() > 1e-12)
+                {
+                    next = w.position;
+                    break;
+                }
+            if ((next - position).squaredNorm() > 1e-12)
+                context.subGoal = next;
+            return 0.0;
+        }
+        if ((carrot - position).norm() < 1e-6)
+            return kNoCap;
+        context.subGoal = carrot;
+        context.route.insert(context.route.begin() + 1, carrot);
+        context.route.front() = position;
+        // Not before its time: a UAV ahead of its plan is slowed to reach the carrot in no less than the lookahead.
+        return 2.0 * (carrot - position).norm() / config_.spacetime_lookahead;
+    }
+
+    double DwaController::turnSpeedLimit(const UavState &state, const CriticContext &context) const
+    {
+        const Eigen::Vector2d position = state.position();
+        const Eigen::Vector2d sight = context.subGoal - position;
+        if (sight.squaredNorm() <= 0.0)
+            return std::numeric_limits<double>::infinity();
+        // The tightest arc through the sub-goal tangent to the heading has radius d / (2 sin|bearing|);
+        // flying it needs v <= w_max * radius. Behind the UAV the bound of a half turn (radius d / 2) holds.
+        // When the straight way back to the sub-goal is free, the turn must also fit where the UAV is: a
+        // circle of radius c / 2 tangent to the heading stays within the free disc of radius c (the UAV's
+        // clearance) around it, and c / 3 leaves slack for the speed it sheds as it turns in. Without this
+        // bound a UAV that faced away from its sub-goal after a dodge flies on at full speed; with the sub-goal
+        // behind an obstacle, turning on the spot stalls the UAV against it, hence the line-of-sight test.
+        const double bearing = std::abs(wrapAngle(context.lineOfSightHeading - state.heading));
+        const double sine = bearing < M_PI / 2.0 ? std::sin(bearing) : 1.0;
+        if (sine <= 1e-9)
+            return std::numeric_limits<double>::infinity();
+        double radius = std::sqrt(sight.squaredNorm()) / (2.0 * sine);
+        const double margin = config_.radius + config_.collision_margin;
+        if (bearing >= M_PI / 2.0 &&
+            segmentKeepsClearance(position, context.subGoal, statics_, margin, config_.keypoint_check_step))
+        {
+            const double room = staticClearance(statics_, position, margin);
+            radius = std::min(radius, std::max(0.0, room) / 3.0);
+        }
+        return config_.max_yaw_rate * radius;
+    }
+
+    VelocityWindow DwaController::limitWindow(const UavState &state, const CriticContext &context,
+                                              const DangerStage &stage, const VelocityWindow &reachable,
+                                              bool evadeNow, double layerCap) const
+    {
+        VelocityWindow window = evadeNow ? reachable : governor_.limitWindow(reachable, stage.windowZone);
+        auto cap = [&window](double limit) { window.vMax = std::min(window.vMax, std::max(window.vMin, limit)); };
+        if (config_.goal_approach)
+        {
+            const double toGoal = (tracker_.keyPoints().back() - state.position()).norm();
+            cap(std::sqrt(2.0 * config_.max_accel * toGoal));
+        }
+        if (config_.turn_speed_cap)
+            cap(turnSpeedLimit(state, context));
+        if (std::isfinite(layerCap) && !evadeNow)
+            cap(layerCap);
+        return window;
+    }
+
+    DwaController::SamplingStage DwaController::coreScoringAlgorithm(const UavState &state,
+                                                                     const VelocityWindow &window,
+                                                                     const VelocityWindow &reachable,
+                                                                     const DangerStage &stage, bool evadeNow)
+    {
+        for (auto &r : raw_)
+            r.clear();
+        sample_v_.clear();
+        sample_w_.clear();
+        sample_hold_.clear();
+        fallback_rank_ = -1;
+        SamplingStage sampling{window, sampleWindow(state, window), evadeNow};
+        if (sample_v_.empty() && !evadeNow && (stage.windowZone != DangerZone::Safe || config_.least_bad_fallback))
+        {
+            // Slowing down or stopping is itself predicted to end in a collision (a mover closing in), or the
+            // speed caps left nothing admissible: search the whole reachable window instead, i.e. evade.
+            sampling.window = reachable;
+            sampling.candidates += sampleWindow(state, reachable);
+            sampling.evasive = !sample_v_.empty();
+        }
+        if (sample_v_.empty() && has_previous_)
+        {
+            // Nothing fresh is admissible: the rest of the last plan, outside the window if need be (its target
+            // was reachable when chosen and the plan follows the limits since).
+            ++sampling.candidates;
+            if (admit(state, previous_v_, previous_w_, remainingHold()))
+                sampling.evasive = true;
+        }
+        return sampling;
+    }
+
+    std::size_t DwaController::bestCandidate()
+    {
+        total_.assign(sample_v_.size(), 0.0);
+        for (std::size_t c = 0; c < critics_.size(); ++c)
+        {
+            normalizeScoresInPlace(raw_[c], config_.normalization);
+            const double scale = critics_[c]->scale();
+            for (std::size_t k = 0; k < total_.size(); ++k)
+                total_[k] += scale * raw_[c][k];
+        }
+        std::size_t best = 0;
+        for (std::size_t k = 1; k < total_.size(); ++k)
+            if (total_[k] > total_[best])
+                best = k;
+        return best;
+    }
+
+    void DwaController::fallbackCommand(const UavState &state, ControlOutput &out)
+    {
+        const double v0 = std::clamp(state.v, 0.0, config_.max_speed);
+        const double w0 = std::clamp(state.w, -config_.max_yaw_rate, config_.max_yaw_rate);
+        ControlOutput brake = brakingOutput(state);
+        out.v = brake.v;
+        out.w = brake.w;
+        out.noAdmissible = true;
+        if (config_.least_bad_fallback && fallback_rank_ >= 0)
+        {
+            out.targetV = fallback_v_;
+            out.targetW = fallback_w_;
+            generator_.rollout(state, out.targetV, out.targetW, forecasts_, out.chosen);
+            out.v = out.targetV < v0 ? std::max(out.targetV, v0 - config_.effectiveBrakeDecel() * config_.dt)
+                                     : approach(v0, out.targetV, config_.max_accel * config_.dt);
+            out.w = approach(w0, out.targetW, config_.max_yaw_accel * config_.dt);
+            out.evasive = true;
+        }
+    }
+
+    void DwaController::chosenCommand(const UavState &state, std::size_t best, ControlOutput &out)
+    {
+        const double v0 = std::clamp(state.v, 0.0, config_.max_speed);
+        const double w0 = std::clamp(state.w, -config_.max_yaw_rate, config_.max_yaw_rate);
+        previous_v_ = sample_v_[best];
+        previous_w_ = sample_w_[best];
+        previous_hold_ = sample_hold_[best];
+        out.score = total_[best];
+        generator_.rollout(state, previous_v_, previous_w_, previous_hold_, forecasts_, out.chosen);
+        // A plan whose hold phase is over is braking: the target is then standstill.
+        out.targetV = previous_hold_ > 0 ? previous_v_ : 0.0;
+        out.targetW = previous_hold_ > 0 ? previous_w_ : 0.0;
+        out.v = previous_hold_ > 0 ? approach(v0, out.targetV, config_.max_accel * config_.dt)
+                                   : std::max(0.0, v0 - config_.effectiveBrakeDecel() * config_.dt);
+        out.w = approach(w0, out.targetW, config_.max_yaw_accel * config_.dt);
+        if (out.stopped)
+            out.v = std::max(0.0, v0 - config_.effectiveBrakeDecel() * config_.dt);
+    }
+
     ControlOutput DwaController::step(const UavState &state, const std::vector<PerceivedObstacle> &movers)
     {
+        ++steps_taken_;
         const Eigen::Vector2d position = state.position();
         if (tracker_.empty())
         {
@@ -142,55 +389,19 @@ namespace bgonav::dwa
         movers_.update(movers);
         movers_.forecast(movers, config_.sub_step, generator_.forecastCount(), forecasts_);
 
-        const DangerAssessment danger = governor_.assess(state, movers);
-        bool replanned = false;
-        if (danger.zone == DangerZone::Extreme)
-        {
-            // "Replan toward the next waypoint": once per entry into the zone, skip the current sub-goal
-            // when the straight way to the next key point is statically free for the UAV's disc.
-            if (!in_extreme_)
-            {
-                stop_pending_ = true;
-                if (config_.replan_advance && !tracker_.atLast() &&
-                    segmentKeepsClearance(position, tracker_.next(), statics_,
-                                          config_.radius + config_.collision_margin, config_.keypoint_check_step))
-                    replanned = tracker_.advance();
-            }
-            in_extreme_ = true;
-        }
-        else
-        {
-            in_extreme_ = false;
-            stop_pending_ = false;
-        }
-        // Stopped once in this entry: go on at the controllable zone's speed toward the (re-targeted) sub-goal.
-        if (stop_pending_ && state.v <= 0.0)
-            stop_pending_ = false;
-        const DangerZone windowZone =
-            danger.zone == DangerZone::Extreme && !stop_pending_ ? DangerZone::Controllable : danger.zone;
-
+        const DangerStage stage = assessDanger(state, movers);
         if (tracker_.goalReached(position))
         {
             ControlOutput out = brakingOutput(state);
             out.goalReached = true;
             has_previous_ = false;
-            out.zone = danger.zone;
-            out.nearestMoverDistance = danger.distance;
+            out.zone = stage.danger.zone;
+            out.nearestMoverDistance = stage.danger.distance;
             return out;
         }
 
-        CriticContext context;
-        context.state = state;
-        context.subGoal = tracker_.current();
-        const Eigen::Vector2d legStart = tracker_.index() > 0 ? tracker_.keyPoints()[tracker_.index() - 1] : origin_;
-        const Eigen::Vector2d leg = context.subGoal - ((context.subGoal - legStart).norm() > 1e-9 ? legStart : position);
-        context.pathHeading = leg.squaredNorm() > 0.0 ? std::atan2(leg.y(), leg.x()) : state.heading;
-        const Eigen::Vector2d sight = context.subGoal - position;
-        context.lineOfSightHeading = sight.squaredNorm() > 0.0 ? std::atan2(sight.y(), sight.x()) : state.heading;
-        context.route.reserve(tracker_.keyPoints().size() + 1 - tracker_.index());
-        context.route.push_back(legStart);
-        for (std::size_t i = tracker_.index(); i < tracker_.keyPoints().size(); ++i)
-            context.route.push_back(tracker_.keyPoints()[i]);
+        double layerCap = 0.0;
+        const CriticContext context = makeContext(state, movers, layerCap);
         for (auto &critic : critics_)
             critic->prepare(context);
 
@@ -198,126 +409,33 @@ namespace bgonav::dwa
         const double w0 = std::clamp(state.w, -config_.max_yaw_rate, config_.max_yaw_rate);
         const VelocityWindow reachable = computeWindow(config_, v0, w0);
         // Stopping in front of a mover that keeps closing in only waits for the hit: evade instead.
-        const bool evadeNow = windowZone == DangerZone::Extreme && danger.closing && config_.evade_closing;
-        VelocityWindow window = evadeNow ? reachable : governor_.limitWindow(reachable, windowZone);
-        if (config_.goal_approach)
-        {
-            const double toGoal = (tracker_.keyPoints().back() - position).norm();
-            const double stoppable = std::sqrt(2.0 * config_.max_accel * toGoal);
-            window.vMax = std::min(window.vMax, std::max(window.vMin, stoppable));
-        }
-        if (config_.turn_speed_cap && sight.squaredNorm() > 0.0)
-        {
-            // The tightest arc through the sub-goal tangent to the heading has radius d / (2 sin|bearing|);
-            // flying it needs v <= w_max * radius. Behind the UAV the bound of a half turn (radius d / 2) holds.
-            // When the straight way back to the sub-goal is free, the turn must also fit where the UAV is: a
-            // circle of radius c / 2 tangent to the heading stays within the free disc of radius c (the UAV's
-            // clearance) around it, and c / 3 leaves slack for the speed it sheds as it turns in. Measured on
-            // T6: without this bound a UAV that faced down the corridor after a dodge flew on at 6 m/s (seed 16:
-            // 340 m flown for a 134 m path); at c / 2 the U-turn never cleared the wall; with a sub-goal behind
-            // the pillar, turning on the spot stalled the UAV against it (seed 94), hence the line-of-sight test.
-            const double bearing = std::abs(wrapAngle(context.lineOfSightHeading - state.heading));
-            const double sine = bearing < M_PI / 2.0 ? std::sin(bearing) : 1.0;
-            const double distance = std::sqrt(sight.squaredNorm());
-            if (sine > 1e-9)
-            {
-                double radius = distance / (2.0 * sine);
-                const double margin = config_.radius + config_.collision_margin;
-                if (bearing >= M_PI / 2.0 &&
-                    segmentKeepsClearance(position, context.subGoal, statics_, margin, config_.keypoint_check_step))
-                {
-                    const double room = staticClearance(statics_, position, margin);
-                    radius = std::min(radius, std::max(0.0, room) / 3.0);
-                }
-                const double feasible = config_.max_yaw_rate * radius;
-                window.vMax = std::min(window.vMax, std::max(window.vMin, feasible));
-            }
-        }
-        for (auto &r : raw_)
-            r.clear();
-        sample_v_.clear();
-        sample_w_.clear();
-        sample_hold_.clear();
-        fallback_rank_ = -1;
-        std::size_t candidates = sampleWindow(state, window);
-        bool evasive = evadeNow;
-        if (sample_v_.empty() && !evadeNow && (windowZone != DangerZone::Safe || config_.least_bad_fallback))
-        {
-            // Slowing down or stopping is itself predicted to end in a collision (a mover closing in), or the
-            // speed caps left nothing admissible: search the whole reachable window instead, i.e. evade.
-            window = reachable;
-            candidates += sampleWindow(state, window);
-            evasive = !sample_v_.empty();
-        }
-        if (sample_v_.empty() && has_previous_)
-        {
-            // Nothing fresh is admissible: the rest of the last plan, outside the window if need be (its target
-            // was reachable when chosen and the plan follows the limits since).
-            ++candidates;
-            if (admit(state, previous_v_, previous_w_, remainingHold()))
-                evasive = true;
-        }
+        const bool evadeNow = stage.windowZone == DangerZone::Extreme && stage.danger.closing && config_.evade_closing;
+        const VelocityWindow window = limitWindow(state, context, stage, reachable, evadeNow, layerCap);
+        const SamplingStage sampling = coreScoringAlgorithm(state, window, reachable, stage, evadeNow);
 
         ControlOutput out;
-        out.zone = danger.zone;
-        out.nearestMoverDistance = danger.distance;
-        out.stopped = windowZone == DangerZone::Extreme && !evasive;
-        out.evasive = evasive;
-        out.replanned = replanned;
-        out.candidates = candidates;
+        out.zone = stage.danger.zone;
+        out.nearestMoverDistance = stage.danger.distance;
+        out.stopped = stage.windowZone == DangerZone::Extreme && !sampling.evasive;
+        out.evasive = sampling.evasive;
+        out.replanned = stage.replanned;
+        out.candidates = sampling.candidates;
         out.admissible = sample_v_.size();
-        out.window = window;
+        out.window = sampling.window;
         out.subGoal = tracker_.current();
         out.subGoalIndex = tracker_.index();
 
         has_previous_ = !sample_v_.empty();
         if (sample_v_.empty())
         {
-            ControlOutput brake = brakingOutput(state);
-            out.v = brake.v;
-            out.w = brake.w;
-            out.noAdmissible = true;
-            if (config_.least_bad_fallback && fallback_rank_ >= 0)
-            {
-                out.targetV = fallback_v_;
-                out.targetW = fallback_w_;
-                generator_.rollout(state, out.targetV, out.targetW, forecasts_, out.chosen);
-                out.v = out.targetV < v0 ? std::max(out.targetV, v0 - config_.effectiveBrakeDecel() * config_.dt)
-                                         : approach(v0, out.targetV, config_.max_accel * config_.dt);
-                out.w = approach(w0, out.targetW, config_.max_yaw_accel * config_.dt);
-                out.evasive = true;
-            }
+            fallbackCommand(state, out);
             return out;
         }
-
-        total_.assign(sample_v_.size(), 0.0);
-        for (std::size_t c = 0; c < critics_.size(); ++c)
-        {
-            normalizeScoresInPlace(raw_[c], config_.normalization);
-            const double scale = critics_[c]->scale();
-            for (std::size_t k = 0; k < total_.size(); ++k)
-                total_[k] += scale * raw_[c][k];
-        }
-        std::size_t best = 0;
-        for (std::size_t k = 1; k < total_.size(); ++k)
-            if (total_[k] > total_[best])
-                best = k;
-        if (config_.yield_to_movers && windowZone == DangerZone::Controllable && danger.closing && !evasive)
+        std::size_t best = bestCandidate();
+        if (config_.yield_to_movers && stage.windowZone == DangerZone::Controllable && stage.danger.closing &&
+            !sampling.evasive)
             best = yieldingChoice(state, best);
-
-        previous_v_ = sample_v_[best];
-        previous_w_ = sample_w_[best];
-        previous_hold_ = sample_hold_[best];
-        out.score = total_[best];
-        generator_.rollout(state, previous_v_, previous_w_, previous_hold_, forecasts_, out.chosen);
-        // A plan whose hold phase is over is braking: the target is then standstill.
-        out.targetV = previous_hold_ > 0 ? previous_v_ : 0.0;
-        out.targetW = previous_hold_ > 0 ? previous_w_ : 0.0;
-        out.v = previous_hold_ > 0 ? approach(v0, out.targetV, config_.max_accel * config_.dt)
-                                   : std::max(0.0, v0 - config_.effectiveBrakeDecel() * config_.dt);
-        out.w = approach(w0, out.targetW, config_.max_yaw_accel * config_.dt);
-        if (out.stopped)
-            out.v = std::max(0.0, v0 - config_.effectiveBrakeDecel() * config_.dt);
+        chosenCommand(state, best, out);
         return out;
     }
 }  // namespace bgonav::dwa

@@ -29,10 +29,13 @@ namespace bgonav::dwa
       , statics_(&statics)
       , steps_(std::max(1, static_cast<int>(std::ceil(config.horizon / config.sub_step - 1e-9))))
       , cap_(config.effectiveClearanceCap())
+      , dwell_steps_(config.safe_stop_movers ? static_cast<std::size_t>(std::ceil(config.stop_dwell / config.sub_step - 1e-9))
+                                             : 0)
       , forecast_count_(static_cast<std::size_t>(steps_) + 2 +
                         static_cast<std::size_t>(std::ceil((config.max_speed / config.effectiveBrakeDecel() +
                                                             config.max_yaw_rate / config.max_yaw_accel) /
-                                                           config.sub_step)))
+                                                           config.sub_step)) +
+                        dwell_steps_)
       , untracked_(config)
     {
     }
@@ -171,7 +174,7 @@ namespace bgonav::dwa
             const bool tailNear = m.tail.empty() || !clear(m.tail[std::min(k, m.tail.size() - 1)],
                                                            reach + 0.5 * (v + m.speed) * h);
             near[i] = tailNear;
-            anyNear = anyNear || tailNear || !clear(m.ever, reach);
+            anyNear = anyNear || tailNear || (dwell_steps_ == 0 && !clear(m.ever, reach));
         }
         if (!anyNear)
             return true;
@@ -186,9 +189,26 @@ namespace bgonav::dwa
                     return false;
             }
         }
-        for (const MoverForecast &m : movers)
-            if (!clear(m.ever, 0.0))
-                return false;
+        if (dwell_steps_ == 0)
+        {
+            for (const MoverForecast &m : movers)
+                if (!clear(m.ever, 0.0))
+                    return false;
+            return true;
+        }
+        // At rest from instant k on: clear of each mover's forecast for the dwell that follows.
+        for (std::size_t i = 0; i < movers.size(); ++i)
+        {
+            const MoverForecast &m = movers[i];
+            if (i < kMaxCulled && !near[i])
+                continue;
+            const std::size_t last = m.boxes.size() - 1;
+            if (!m.tail.empty() && clear(m.tail[std::min(k, last)], 0.5 * m.speed * h))
+                continue;
+            for (std::size_t j = k; j <= std::min(k + dwell_steps_, last); ++j)
+                if (!clear(m.boxes[j], 0.5 * m.speed * h))
+                    return false;
+        }
         return true;
     }
 

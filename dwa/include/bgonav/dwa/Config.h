@@ -125,9 +125,16 @@ namespace bgonav::dwa
         double mover_uncertainty{0.0};
         MoverPrediction mover_prediction{MoverPrediction::Track};
         /** \brief With safe_stop, also require the braking continuation to stay clear of the movers' forecast
-            and the standstill pose to lie outside every place a mover may ever reach (MoverForecast::ever): the
-            fallback "brake and wait" must itself be safe, or a slow UAV stops where a mover comes back. */
+            at each instant along it, and the standstill pose to stay clear of it for stop_dwell seconds after
+            the UAV comes to rest: the fallback "brake and wait" must itself be safe, or a slow UAV stops where a
+            mover comes back. */
         bool safe_stop_movers{true};
+        /** \brief s: how long the standstill pose of a braking continuation must stay clear of every mover's
+            forecast (safe_stop_movers). A UAV standing still re-plans every control period, so it need not
+            stand clear for ever, only until it can move away; a place some mover reaches at some time is then
+            still a place to wait in between. 0 asks for the old guarantee: clear of every place a mover may
+            ever reach (MoverForecast::ever), which freezes a UAV whose start is ringed by tracks. */
+        double stop_dwell{6.0};
 
         // Dual danger ranges (thesis 4.3.2)
         bool danger_ranges{true};
@@ -143,6 +150,21 @@ namespace bgonav::dwa
             is now (the way is blocked), fly the admissible candidate that stops soonest instead: wait for the
             mover to pass rather than circle at the capped speed, which the Vel term prefers. */
         bool yield_to_movers{true};
+
+        // Space-time layer (ours, not the thesis's: see docs/spacetime_layer.md and SpaceTimePlanner)
+        /** \brief Decide where to wait and when to go with a safe-interval search over the movers' forecast
+            (SpaceTimePlanner), re-planned every spacetime_replan seconds, and hand the DWA the plan's point
+            spacetime_lookahead seconds ahead as its sub-goal, not to be reached before its time. On in
+            `ea-dwa`, off in `dwa` and `apf`. */
+        bool spacetime_layer{true};
+        double spacetime_cell{0.0};        ///< m, grid cell; 0: automatic (at least the UAV's diameter)
+        double spacetime_pad{3.0};         ///< m the grid extends beyond the start and the target
+        double spacetime_horizon{40.0};    ///< s of movers' forecast the search sees
+        double spacetime_step{0.2};        ///< s between two forecast instants of the search
+        double spacetime_margin{0.3};      ///< m a cell's disc keeps from a forecast box (beyond half a cell)
+        double spacetime_replan{1.0};      ///< s between two searches (also on a new sub-goal)
+        double spacetime_lookahead{2.0};   ///< s along the timed plan to the DWA's sub-goal
+        double spacetime_goal_hold{2.0};   ///< s the target's cell must stay safe after the arrival
 
         // Sub-goals
         double reach_radius{1.0};    ///< m, switch to the next key point within this distance

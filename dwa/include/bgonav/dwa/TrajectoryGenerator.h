@@ -56,7 +56,8 @@ namespace bgonav::dwa
         bool canStopFrom(double x, double y, double theta, double v, double w) const;
 
         /** \brief With safe_stop_movers: the same braking, started at time t0, also stays clear of the movers'
-            forecast, and the standstill pose lies outside every place a mover may ever reach. */
+            forecast at each instant, and the standstill pose stays clear of it for Config::stop_dwell seconds
+            (with stop_dwell 0: lies outside every place a mover may ever reach). */
         bool canStopAmongMovers(double x, double y, double theta, double v, double w, double t0,
                                 const std::vector<MoverForecast> &movers) const;
 
@@ -65,6 +66,7 @@ namespace bgonav::dwa
         const ClearanceSource *statics_;
         int steps_;
         double cap_;
+        std::size_t dwell_steps_;  ///< forecast instants the standstill must stay clear (0: MoverForecast::ever)
         std::size_t forecast_count_;
         MoverTracker untracked_;  // forecasts for generate(), which has no history
     };

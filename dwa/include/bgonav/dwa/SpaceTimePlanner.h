@@ -1,0 +1,90 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "bgonav/dwa/Config.h"
+#include "bgonav/dwa/MoverTracker.h"
+#include "bgonav/world/ClearanceSource.h"
+
+namespace bgonav::dwa
+{
+    /** \brief A point of a timed plan: be at `position` at `time` seconds after the plan's start. */
+    struct TimedWaypoint
+    {
+        Eigen::Vector2d position{Eigen::Vector2d::Zero()};
+        double time{0.0};
+    };
+
+    /** \brief What SpaceTimePlanner::plan returns: a piecewise-linear motion in space and time, from the start
+        (time 0) to the target. Two successive waypoints at the same position are a wait there. */
+    struct SpaceTimePlan
+    {
+        bool found{false};
+        std::vector<TimedWaypoint> waypoints;
+        std::size_t expansions{0};  ///< search states expanded (the cost of the plan)
+
+        /** \brief Where the plan is at time t (clamped to its first and last waypoint). */
+        Eigen::Vector2d positionAt(double t) const;
+        /** \brief Whether the plan stands still at time t (inside a wait, or before the first move). */
+        bool waitingAt(double t) const;
+        /** \brief The time the plan arrives at its target. */
+        double arrival() const { return waypoints.empty() ? 0.0 : waypoints.back().time; }
+    };
+
+    /** \brief Safe Interval Path Planning (Phillips & Likhachev, ICRA 2011) on a coarse grid around the way to
+        a target, for a UAV with a speed limit and an acceleration limit.
+
+        The grid covers the bounding box of the start and the target, padded. A cell is statically free when
+        the UAV's disc at its centre keeps Config::collision_margin from the static obstacles. For each free
+        cell the forecast of every mover (MoverForecast boxes at one step apart) gives the safe intervals: the
+        maximal runs of forecast instants at which the disc keeps spacetime_margin plus half a cell from every
+        box. The search runs A* over (cell, safe interval, speed) states ordered by arrival time, as SIPP
+        does: from a state one may move to one of the eight neighbours, arriving within one of its safe
+        intervals, and, standing still, wait in the current interval first (the "wait here, then go" the
+        layer exists for). As in the acceleration-aware SIPP of Ali & Yakovlev (AAAI 2023), the speed is part
+        of the state: a move of length d changes the speed by at most what max_accel allows over d (to the
+        highest, the same or the lowest reachable speed), it takes the time of that constant acceleration, and
+        only a UAV at rest may wait. The goal is the target's cell, reached in an interval that lasts at least
+        spacetime_goal_hold after the arrival. The forecast's uncertainty (a track whose ends are not known
+        fans out) shortens the intervals; planning ends when no safe interval is left to reach.
+
+        Usable alone (tests); DwaController re-plans with it every spacetime_replan seconds when
+        Config::spacetime_layer is on. */
+    class SpaceTimePlanner
+    {
+    public:
+        SpaceTimePlanner(const Config &config, const ClearanceSource &statics);
+
+        /** \brief Plans from `start` (moving at `speed` toward the first move) to `target` among the movers'
+            forecast (every forecast's step must be the same; its last instant is taken to hold for ever). */
+        SpaceTimePlan plan(const Eigen::Vector2d &start, double speed, const Eigen::Vector2d &target,
+                           const std::vector<MoverForecast> &movers);
+
+        /** \brief The grid's cell size for a region of the given extent (Config::spacetime_cell, or automatic). */
+        double cellSize(double extent) const;
+
+    private:
+        struct Interval
+        {
+            double begin;
+            double end;  ///< +inf when safe to the end of the forecast
+        };
+
+        void buildGrid(const Eigen::Vector2d &start, const Eigen::Vector2d &target);
+        void computeIntervals(const std::vector<MoverForecast> &movers);
+        int cellOf(const Eigen::Vector2d &p) const;
+        Eigen::Vector2d centreOf(int cell) const;
+
+        Config config_;
+        const ClearanceSource &statics_;
+        Eigen::Vector2d origin_{Eigen::Vector2d::Zero()};
+        double cell_{1.0};
+        int nx_{0};
+        int ny_{0};
+        std::vector<bool> free_;
+        std::vector<std::vector<Interval>> intervals_;  ///< per cell, sorted
+    };
+}  // namespace bgonav::dwa
