@@ -46,6 +46,7 @@ int main(int argc, char **argv)
     bgonav::addSimCommand(app);
     bgonav::addBenchCommand(app);
     bgonav::addReproduceCommand(app);
+    bgonav::addGenerateCommand(app);
 
     try
     {

@@ -32,4 +32,8 @@ namespace bgonav
 
     /** \brief `bgonav reproduce ...`: re-runs the thesis experiments T1-T6 (harness/src/ReproduceCommand.cpp). */
     void addReproduceCommand(CLI::App &app);
+
+    /** \brief `bgonav generate FAMILY --count N --seed S --out DIR`: scenario files of a generated family
+        (harness/src/GenerateCommand.cpp). */
+    void addGenerateCommand(CLI::App &app);
 }  // namespace bgonav
