@@ -1,5 +1,5 @@
 # bgonav::commands: the subcommands of the `bgonav` tool (plan, sim, bench, reproduce); bgonav_cli: the tool.
-bgonav_add_library(commands PUBLIC_DEPS bgonav::experiments PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json)
+bgonav_add_library(commands PUBLIC_DEPS bgonav::experiments bgonav::scenarios PRIVATE_DEPS CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 if(NOT TARGET bgonav::commands)
   return()
