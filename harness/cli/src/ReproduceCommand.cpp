@@ -147,7 +147,7 @@ namespace bgonav::reproduce
         }
         bar.finish();
         // Every output once every table has run: a failed run leaves the files of the last one as they were.
-        for (const Table &t : tables)
+        for (Table &t : tables)
         {
             writeFigure(t, options, (fs::path(options.outDir) / "figures" / t.figure).string());
             writePlots(t, (fs::path(options.outDir) / "figures").string());
