@@ -8,33 +8,17 @@
 set -euo pipefail
 
 usage() { sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
-shards="" out="" jobs="" bgonav="bgonav"
-while [ $# -gt 0 ]; do
-  case "$1" in
-    -n) shards="$2"; shift 2 ;;
-    -o) out="$2"; shift 2 ;;
-    -j) jobs="$2"; shift 2 ;;
-    -b) bgonav="$2"; shift 2 ;;
-    --) shift; break ;;
-    -h|--help) usage ;;
-    *) echo "parallel_campaign.sh: unknown option $1" >&2; usage ;;
-  esac
-done
-if ! [[ "$shards" =~ ^[1-9][0-9]*$ ]] || [ -z "$out" ] || [ $# -eq 0 ]; then usage; fi
-command -v parallel >/dev/null || { echo "parallel_campaign.sh: GNU parallel not found (Debian: parallel)" >&2; exit 1; }
-bgonav="$(command -v "$bgonav" || true)"
-[ -x "$bgonav" ] || { echo "parallel_campaign.sh: bgonav not found; pass -b PATH" >&2; exit 1; }
 here="$(cd "$(dirname "$0")" && pwd)"
-mkdir -p "$out"
-out="$(cd "$out" && pwd)"
+source "$here/campaign_common.sh"
+campaign_parse "j" "$@"
+jobs="${opt[j]:-}"
+command -v parallel >/dev/null || { echo "parallel_campaign.sh: GNU parallel not found (Debian: parallel)" >&2; exit 1; }
 
 jobs_arg=()
 [ -n "$jobs" ] && jobs_arg=(-j "$jobs")
 # --halt now,fail=1: the first failed shard stops the campaign (its error is on stderr)
 # parallel runs its command through the shell: every argument is quoted once here
-bench="$(printf '%q ' "$bgonav" bench "$@")"
+bench="$(printf '%q ' "$bgonav" bench "${bench_args[@]}")"
 seq 0 $((shards - 1)) | parallel --will-cite --halt now,fail=1 "${jobs_arg[@]}" --joblog "$out/parallel.joblog" \
   "$bench --quiet --shard {}/$shards --log $(printf '%q' "$out")/shard_{}.log" >/dev/null
-logs=()
-for ((i = 0; i < shards; i++)); do logs+=("$out/shard_$i.log"); done
-"$here/merge_logs.sh" "$out/campaign.db" "${logs[@]}"
+campaign_merge

@@ -11,26 +11,11 @@
 set -euo pipefail
 
 usage() { sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
-shards="" out="" bgonav="bgonav" partition="" minutes="60"
-while [ $# -gt 0 ]; do
-  case "$1" in
-    -n) shards="$2"; shift 2 ;;
-    -o) out="$2"; shift 2 ;;
-    -b) bgonav="$2"; shift 2 ;;
-    -p) partition="$2"; shift 2 ;;
-    -t) minutes="$2"; shift 2 ;;
-    --) shift; break ;;
-    -h|--help) usage ;;
-    *) echo "slurm_campaign.sh: unknown option $1" >&2; usage ;;
-  esac
-done
-if ! [[ "$shards" =~ ^[1-9][0-9]*$ ]] || [ -z "$out" ] || [ $# -eq 0 ]; then usage; fi
-command -v sbatch >/dev/null || { echo "slurm_campaign.sh: sbatch not found (Debian: slurm-client)" >&2; exit 1; }
-bgonav="$(command -v "$bgonav" || true)"
-[ -x "$bgonav" ] || { echo "slurm_campaign.sh: bgonav not found; pass -b PATH" >&2; exit 1; }
 here="$(cd "$(dirname "$0")" && pwd)"
-mkdir -p "$out"
-out="$(cd "$out" && pwd)"
+source "$here/campaign_common.sh"
+campaign_parse "pt" "$@"
+partition="${opt[p]:-}" minutes="${opt[t]:-60}"
+command -v sbatch >/dev/null || { echo "slurm_campaign.sh: sbatch not found (Debian: slurm-client)" >&2; exit 1; }
 
 # The job script: each array task runs its shard; the bench arguments are passed through quoted.
 job="$out/campaign_job.sh"
@@ -38,7 +23,7 @@ job="$out/campaign_job.sh"
   echo '#!/usr/bin/env bash'
   echo 'set -euo pipefail'
   printf 'exec %q bench' "$bgonav"
-  printf ' %q' "$@"
+  printf ' %q' "${bench_args[@]}"
   printf ' --quiet --shard "${SLURM_ARRAY_TASK_ID}/%d" --log %q/shard_"${SLURM_ARRAY_TASK_ID}".log\n' "$shards" "$out"
 } > "$job"
 chmod +x "$job"
@@ -62,6 +47,4 @@ if [ "$status" -ne 0 ] || [ "$missing" -ne 0 ]; then
   echo "slurm_campaign.sh: the job array failed (sbatch status $status)" >&2
   exit 1
 fi
-logs=()
-for ((i = 0; i < shards; i++)); do logs+=("$out/shard_$i.log"); done
-"$here/merge_logs.sh" "$out/campaign.db" "${logs[@]}"
+campaign_merge

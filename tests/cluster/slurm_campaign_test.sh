@@ -120,5 +120,15 @@ sqlite3 "$dir/parallel/campaign.db" "$query" > "$dir/parallel.txt"
 diff "$dir/single.txt" "$dir/parallel.txt" || fail "the GNU parallel database differs from the single-process run"
 echo "GNU parallel campaign: same database"
 
+# A shard that fails fails the campaign, with its error shown, under both schedulers.
+bad=("$source/maps/t3_bidirectional.yaml" -p no-such-planner -n 4 -t 1)
+if timeout 300 "$source/scripts/cluster/slurm_campaign.sh" -n 2 -o "$dir/bad_slurm" -b "$bgonav" -t 5 -- "${bad[@]}" \
+  >"$dir/bad_slurm.log" 2>&1; then fail "slurm_campaign.sh succeeded although every shard failed"; fi
+grep -q "no-such-planner" "$dir/bad_slurm.log" || fail "slurm_campaign.sh did not show the shard's error"
+if timeout 300 "$source/scripts/cluster/parallel_campaign.sh" -n 2 -o "$dir/bad_parallel" -b "$bgonav" -- "${bad[@]}" \
+  >"$dir/bad_parallel.log" 2>&1; then fail "parallel_campaign.sh succeeded although every shard failed"; fi
+grep -q "no-such-planner" "$dir/bad_parallel.log" || fail "parallel_campaign.sh did not show the shard's error"
+echo "failing shards fail both campaigns"
+
 keep=0
 echo "slurm campaign test passed in $(( $(date +%s) - started )) s"
