@@ -76,6 +76,8 @@ window.onerror = function (msg, src, line) {
 
   function px(x, y) { return [PAD + (x - b[0]) * S, PAD + (b[3] - y) * S]; }
   function run() { return D.runs[state.run]; }
+  // a run without a global path has no flight to replay
+  function flown(r) { return r.kind === 'sim' && r.traj.t.length > 0; }
   function fmt(v, d) { return v === null || v === undefined ? '-' : v.toFixed(d); }
 
   function polyline(ctx, pts, colour, width, dash) {
@@ -171,7 +173,7 @@ window.onerror = function (msg, src, line) {
   function draw() {
     var r = run();
     g.drawImage(backdrop, 0, 0);
-    if (r.kind === 'sim') {
+    if (flown(r)) {
       var tr = r.traj, i = state.i, uav = [tr.x[i], tr.y[i]];
       disc(g, [tr.sx[i], tr.sy[i]], 5, C.subGoal, '#000');
       if (r.danger) {
@@ -218,7 +220,7 @@ window.onerror = function (msg, src, line) {
   function check() {
     var r = run(), out = {run: state.run, kind: r.kind, scale: S, pad: PAD, bounds: b, width: W, height: H,
       devicePixelRatio: window.devicePixelRatio, errors: Number(document.body.getAttribute('data-errors'))};
-    if (r.kind !== 'sim') return out;
+    if (!flown(r)) return out;
     var tr = r.traj, i = state.i;
     out.index = i; out.t = tr.t[i];
     out.uav = probe([tr.x[i], tr.y[i]], C.uav, {});
@@ -231,11 +233,11 @@ window.onerror = function (msg, src, line) {
     while (hi - lo > 1) { var mid = (lo + hi) >> 1; if (ts[mid] <= t) lo = mid; else hi = mid; }
     return Math.abs(ts[hi] - t) < Math.abs(ts[lo] - t) ? hi : lo;
   }
-  function seek(t) { if (run().kind === 'sim') state.i = indexAt(t); draw(); return check(); }
+  function seek(t) { if (flown(run())) state.i = indexAt(t); draw(); return check(); }
   function pause() { if (state.timer) clearInterval(state.timer); state.timer = null; document.getElementById('play').textContent = 'play'; }
   function play() {
     var r = run();
-    if (r.kind !== 'sim') return;
+    if (!flown(r)) return;
     if (state.i >= r.traj.t.length - 1) state.i = 0;
     var speed = Number(document.getElementById('speed').value);
     document.getElementById('play').textContent = 'pause';
@@ -278,9 +280,10 @@ window.onerror = function (msg, src, line) {
     document.getElementById('runs').value = String(state.run);
     var st = document.getElementById('status');
     st.textContent = describe(r); st.className = r.success ? '' : 'failed';
-    document.getElementById('simControls').style.display = r.kind === 'sim' ? '' : 'none';
+    document.getElementById('simControls').style.display = flown(r) ? '' : 'none';
     document.getElementById('treeNote').textContent = r.kind === 'plan' && r.treeNote ? 'Tree: ' + r.treeNote : '';
-    if (r.kind === 'sim') { document.getElementById('slider').max = String(r.traj.t.length - 1); state.i = 0; }
+    if (flown(r)) document.getElementById('slider').max = String(r.traj.t.length - 1);
+    state.i = 0;
     legend(r); drawBackdrop(); draw();
   }
 

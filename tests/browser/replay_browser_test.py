@@ -195,6 +195,16 @@ def main():
         fail("the status line of a timed-out run is not marked")
     check_time(browser, profile, page60, sim60, 1, 59.9, workdir, sim60["uav_radius"])
 
+    # Runs without a global path have no flight: the page says so, without a script error.
+    nopath = os.path.join(workdir, "nopath")
+    run_sim(bgonav, t6, nopath, 1, ["--global-time", "0.000001"])
+    dom, log = chromium(browser, profile, "file://" + nopath + ".html#t=3", "dom")
+    check = page_check(dom)
+    if check is None or check["errors"] != 0 or 'data-errors="0"' not in dom or console_errors(log):
+        fail(f"page of a run without a global path: self-check {check}, console {console_errors(log)}")
+    if not re.search(r'<div id="status" class="failed">FAILED: no_global_path', dom):
+        fail("page of a run without a global path: the failure is not shown")
+
     # A planning page with trees.
     plan_page = os.path.join(workdir, "plan.html")
     subprocess.run([bgonav, "plan", os.path.join(source, "maps", "t3_bidirectional.yaml"), "-p", "rrt-connect",
