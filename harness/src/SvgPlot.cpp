@@ -134,22 +134,41 @@ namespace bgonav
         yHigh_ = high;
     }
 
-    std::string SvgPlot::svg() const
+    /** Where data goes on the picture: y (and for lines x) ranges on the axis (log10 of the values on a log axis). */
+    struct SvgPlot::Frame
     {
-        // Data ranges: y over every finite value (positive ones on a log axis), x over the lines' points.
-        auto usable = [&](double v) { return std::isfinite(v) && (!logY_ || v > 0.0); };
-        auto usableX = [&](double x) { return std::isfinite(x) && (!logX_ || x > 0.0); };
-        auto axisX = [&](double x) { return logX_ ? std::log10(x) : x; };
+        bool logX{false}, logY{false};
+        double lo{0.0}, hi{1.0};      ///< y range of the values
+        double aLo{0.0}, aHi{1.0};    ///< y range on the axis, padded
+        double xLo{0.0}, xHi{1.0};    ///< x range on the axis
+        double plotW{kWidth - kLeft - kRight}, plotH{kHeight - kTop - kBottom};
+        double slot{1.0};             ///< width per category (boxes, bars)
+
+        bool usable(double v) const { return std::isfinite(v) && (!logY || v > 0.0); }
+        bool usableX(double x) const { return std::isfinite(x) && (!logX || x > 0.0); }
+        double axisX(double x) const { return logX ? std::log10(x) : x; }
+        double axisY(double v) const { return logY ? std::log10(v) : v; }
+        double Y(double v) const { return kTop + plotH * (aHi - axisY(v)) / (aHi - aLo); }
+        double X(double x) const { return kLeft + plotW * (axisX(x) - xLo) / (xHi - xLo); }
+        double slotX(std::size_t i) const { return kLeft + slot * (double(i) + 0.5); }
+    };
+
+    SvgPlot::Frame SvgPlot::frame() const
+    {
+        Frame f;
+        f.logX = logX_;
+        f.logY = logY_;
+        // y over every usable value, x over the lines' points
         double lo = std::numeric_limits<double>::infinity(), hi = -lo, xLo = lo, xHi = -lo;
         for (const Item &item : items_)
         {
             for (double v : item.values)
-                if (usable(v))
+                if (f.usable(v))
                     lo = std::min(lo, v), hi = std::max(hi, v);
             for (const auto &p : item.points)
-                if (usable(p.second) && usableX(p.first))
-                    lo = std::min(lo, p.second), hi = std::max(hi, p.second), xLo = std::min(xLo, axisX(p.first)),
-                    xHi = std::max(xHi, axisX(p.first));
+                if (f.usable(p.second) && f.usableX(p.first))
+                    lo = std::min(lo, p.second), hi = std::max(hi, p.second), xLo = std::min(xLo, f.axisX(p.first)),
+                    xHi = std::max(xHi, f.axisX(p.first));
         }
         if (fixedRange_)
             lo = yLow_, hi = yHigh_;
@@ -157,127 +176,141 @@ namespace bgonav
             lo = logY_ ? 1.0 : 0.0, hi = lo + 1.0;
         if (kind_ == Kind::Bar && !logY_)
             lo = std::min(lo, 0.0);
-        auto axis = [&](double v) { return logY_ ? std::log10(v) : v; };
-        double aLo = axis(lo), aHi = axis(hi);
-        if (aHi - aLo < 1e-12)
-            aLo -= 0.5, aHi += 0.5;
+        f.lo = lo;
+        f.hi = hi;
+        f.aLo = f.axisY(lo);
+        f.aHi = f.axisY(hi);
+        if (f.aHi - f.aLo < 1e-12)
+            f.aLo -= 0.5, f.aHi += 0.5;
         if (!fixedRange_)
         {
-            const double pad = 0.05 * (aHi - aLo);
-            aHi += pad;
-            aLo = (kind_ == Kind::Bar && lo == 0.0 && !logY_) ? 0.0 : aLo - pad;
+            const double pad = 0.05 * (f.aHi - f.aLo);
+            f.aHi += pad;
+            f.aLo = (kind_ == Kind::Bar && lo == 0.0 && !logY_) ? 0.0 : f.aLo - pad;
         }
         if (!std::isfinite(xLo) || xHi - xLo < 1e-12)
             xLo = std::isfinite(xLo) ? xLo - 0.5 : 0.0, xHi = xLo + 1.0;
+        f.xLo = xLo;
+        f.xHi = xHi;
+        f.slot = items_.empty() ? f.plotW : f.plotW / double(items_.size());
+        return f;
+    }
 
-        const double plotW = kWidth - kLeft - kRight, plotH = kHeight - kTop - kBottom;
-        auto Y = [&](double v) { return kTop + plotH * (aHi - axis(v)) / (aHi - aLo); };
-        auto X = [&](double x) { return kLeft + plotW * (axisX(x) - xLo) / (xHi - xLo); };  // xLo, xHi on the axis
-        const double slot = items_.empty() ? plotW : plotW / double(items_.size());
-        auto slotX = [&](std::size_t i) { return kLeft + slot * (double(i) + 0.5); };
-
-        std::ostringstream s;
+    void SvgPlot::drawAxes(std::ostream &s, const Frame &f) const
+    {
         s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << kWidth << "\" height=\"" << kHeight
           << "\" viewBox=\"0 0 " << kWidth << " " << kHeight << "\" font-family=\"sans-serif\" font-size=\"11\">\n"
           << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
           << "<text x=\"" << kWidth / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">" << escape(title_)
           << "</text>\n";
-        // y ticks and grid
         double step = 1.0;
-        const std::vector<double> ticks = niceTicks(aLo, aHi, step, logY_);
-        for (double t : ticks)
+        for (double t : niceTicks(f.aLo, f.aHi, step, logY_))
         {
-            const double y = kTop + plotH * (aHi - t) / (aHi - aLo);
+            const double y = kTop + f.plotH * (f.aHi - t) / (f.aHi - f.aLo);
             const std::string label = logY_ ? tickText(std::pow(10.0, t), std::min(1.0, std::pow(10.0, t)))
                                             : tickText(t, step);
-            s << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + plotW << "\" y1=\"" << num(y) << "\" y2=\"" << num(y)
-              << "\" stroke=\"#e0e0e0\"/><text x=\"" << kLeft - 6 << "\" y=\"" << num(y + 4)
+            s << "<line x1=\"" << kLeft << "\" x2=\"" << kLeft + f.plotW << "\" y1=\"" << num(y) << "\" y2=\""
+              << num(y) << "\" stroke=\"#e0e0e0\"/><text x=\"" << kLeft - 6 << "\" y=\"" << num(y + 4)
               << "\" text-anchor=\"end\">" << label << "</text>\n";
         }
-        s << "<text transform=\"translate(16," << kTop + plotH / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
+        s << "<text transform=\"translate(16," << kTop + f.plotH / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
           << escape(yLabel_) << (logY_ ? " (log scale)" : "") << "</text>\n";
-        s << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << plotW << "\" height=\"" << plotH
+        s << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << f.plotW << "\" height=\"" << f.plotH
           << "\" fill=\"none\" stroke=\"#444\"/>\n";
-
-        for (std::size_t i = 0; i < items_.size(); ++i)
-        {
-            const Item &item = items_[i];
-            const std::string colour = kPalette[i % kPalette.size()];
-            const double cx = slotX(i), half = std::min(30.0, slot * 0.3);
-            if (kind_ != Kind::Line)
-                s << "<text x=\"" << num(cx) << "\" y=\"" << kTop + plotH + 16 << "\" text-anchor=\"middle\">"
-                  << escape(item.name) << "</text>\n";
-            if (kind_ == Kind::Box)
-            {
-                std::vector<double> kept;
-                for (double v : item.values)
-                    if (usable(v))
-                        kept.push_back(v);
-                const BoxStats b = boxStats(kept);
-                if (b.n == 0)
-                {
-                    s << "<text x=\"" << num(cx) << "\" y=\"" << kTop + plotH / 2 << "\" text-anchor=\"middle\" "
-                      << "fill=\"#888\">no data</text>\n";
-                    continue;
-                }
-                s << "<g class=\"box\" data-n=\"" << b.n << "\" data-median=\"" << b.median << "\">"
-                  << "<line x1=\"" << num(cx) << "\" x2=\"" << num(cx) << "\" y1=\"" << num(Y(b.whiskerLow))
-                  << "\" y2=\"" << num(Y(b.whiskerHigh)) << "\" stroke=\"#333\"/>"
-                  << "<rect x=\"" << num(cx - half) << "\" y=\"" << num(Y(b.q3)) << "\" width=\"" << num(2 * half)
-                  << "\" height=\"" << num(std::max(0.5, Y(b.q1) - Y(b.q3))) << "\" fill=\"" << colour
-                  << "\" fill-opacity=\"0.5\" stroke=\"#333\"/>"
-                  << "<line x1=\"" << num(cx - half) << "\" x2=\"" << num(cx + half) << "\" y1=\"" << num(Y(b.median))
-                  << "\" y2=\"" << num(Y(b.median)) << "\" stroke=\"#d62728\" stroke-width=\"2\"/>";
-                for (double w : {b.whiskerLow, b.whiskerHigh})
-                    s << "<line x1=\"" << num(cx - half / 2) << "\" x2=\"" << num(cx + half / 2) << "\" y1=\""
-                      << num(Y(w)) << "\" y2=\"" << num(Y(w)) << "\" stroke=\"#333\"/>";
-                for (double o : b.outliers)
-                    s << "<circle cx=\"" << num(cx) << "\" cy=\"" << num(Y(o))
-                      << "\" r=\"2.5\" fill=\"none\" stroke=\"#333\"/>";
-                s << "</g><text x=\"" << num(cx) << "\" y=\"" << kTop + plotH + 30
-                  << "\" text-anchor=\"middle\" fill=\"#666\">n=" << b.n << "</text>\n";
-            }
-            else if (kind_ == Kind::Bar)
-            {
-                // bars grow from 0 (from the smallest value on a log axis, which has no 0)
-                const double v = item.values.front(), base = Y(logY_ ? lo : 0.0);
-                const double top = Y(v);
-                s << "<rect class=\"bar\" data-value=\"" << v << "\" x=\"" << num(cx - half) << "\" y=\""
-                  << num(std::min(top, base)) << "\" width=\"" << num(2 * half) << "\" height=\""
-                  << num(std::abs(base - top)) << "\" fill=\"" << colour << "\"/>";
-                if (!item.annotation.empty())
-                    s << "<text x=\"" << num(cx) << "\" y=\"" << num(std::min(top, base) - 4)
-                      << "\" text-anchor=\"middle\">" << escape(item.annotation) << "</text>";
-                s << "\n";
-            }
-            else
-            {
-                s << "<polyline class=\"line\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.8\" points=\"";
-                for (const auto &p : item.points)
-                    if (usable(p.second) && usableX(p.first))
-                        s << num(X(p.first)) << "," << num(Y(std::clamp(p.second, lo, hi))) << " ";
-                s << "\"/>\n";
-                const double ly = kTop + 14.0 + 14.0 * double(i);
-                s << "<line x1=\"" << kLeft + 10 << "\" x2=\"" << kLeft + 30 << "\" y1=\"" << ly - 4 << "\" y2=\""
-                  << ly - 4 << "\" stroke=\"" << colour << "\" stroke-width=\"2\"/><text x=\"" << kLeft + 36
-                  << "\" y=\"" << ly << "\">" << escape(item.name) << "</text>\n";
-            }
-        }
         if (kind_ == Kind::Line)
         {
             double xStep = 1.0;
-            for (double t : niceTicks(xLo, xHi, xStep, logX_))
+            for (double t : niceTicks(f.xLo, f.xHi, xStep, logX_))
             {
-                const double x = kLeft + plotW * (t - xLo) / (xHi - xLo);
+                const double x = kLeft + f.plotW * (t - f.xLo) / (f.xHi - f.xLo);
                 const std::string label = logX_ ? tickText(std::pow(10.0, t), std::min(1.0, std::pow(10.0, t)))
                                                 : tickText(t, xStep);
-                s << "<text x=\"" << num(x) << "\" y=\"" << kTop + plotH + 16 << "\" text-anchor=\"middle\">"
+                s << "<text x=\"" << num(x) << "\" y=\"" << kTop + f.plotH + 16 << "\" text-anchor=\"middle\">"
                   << label << "</text>\n";
             }
         }
         if (!xLabel_.empty())
-            s << "<text x=\"" << kLeft + plotW / 2 << "\" y=\"" << kHeight - 8 << "\" text-anchor=\"middle\">"
+            s << "<text x=\"" << kLeft + f.plotW / 2 << "\" y=\"" << kHeight - 8 << "\" text-anchor=\"middle\">"
               << escape(xLabel_) << (logX_ ? " (log scale)" : "") << "</text>\n";
+    }
+
+    void SvgPlot::drawBox(std::ostream &s, const Frame &f, const Item &item, std::size_t i) const
+    {
+        const double cx = f.slotX(i), half = std::min(30.0, f.slot * 0.3);
+        std::vector<double> kept;
+        for (double v : item.values)
+            if (f.usable(v))
+                kept.push_back(v);
+        const BoxStats b = boxStats(kept);
+        if (b.n == 0)
+        {
+            s << "<text x=\"" << num(cx) << "\" y=\"" << kTop + f.plotH / 2 << "\" text-anchor=\"middle\" "
+              << "fill=\"#888\">no data</text>\n";
+            return;
+        }
+        s << "<g class=\"box\" data-n=\"" << b.n << "\" data-median=\"" << b.median << "\">"
+          << "<line x1=\"" << num(cx) << "\" x2=\"" << num(cx) << "\" y1=\"" << num(f.Y(b.whiskerLow))
+          << "\" y2=\"" << num(f.Y(b.whiskerHigh)) << "\" stroke=\"#333\"/>"
+          << "<rect x=\"" << num(cx - half) << "\" y=\"" << num(f.Y(b.q3)) << "\" width=\"" << num(2 * half)
+          << "\" height=\"" << num(std::max(0.5, f.Y(b.q1) - f.Y(b.q3))) << "\" fill=\"" << kPalette[i % kPalette.size()]
+          << "\" fill-opacity=\"0.5\" stroke=\"#333\"/>"
+          << "<line x1=\"" << num(cx - half) << "\" x2=\"" << num(cx + half) << "\" y1=\"" << num(f.Y(b.median))
+          << "\" y2=\"" << num(f.Y(b.median)) << "\" stroke=\"#d62728\" stroke-width=\"2\"/>";
+        for (double w : {b.whiskerLow, b.whiskerHigh})
+            s << "<line x1=\"" << num(cx - half / 2) << "\" x2=\"" << num(cx + half / 2) << "\" y1=\"" << num(f.Y(w))
+              << "\" y2=\"" << num(f.Y(w)) << "\" stroke=\"#333\"/>";
+        for (double o : b.outliers)
+            s << "<circle cx=\"" << num(cx) << "\" cy=\"" << num(f.Y(o)) << "\" r=\"2.5\" fill=\"none\" stroke=\"#333\"/>";
+        s << "</g><text x=\"" << num(cx) << "\" y=\"" << kTop + f.plotH + 30 << "\" text-anchor=\"middle\" "
+          << "fill=\"#666\">n=" << b.n << "</text>\n";
+    }
+
+    void SvgPlot::drawBar(std::ostream &s, const Frame &f, const Item &item, std::size_t i) const
+    {
+        const double cx = f.slotX(i), half = std::min(30.0, f.slot * 0.3);
+        // bars grow from 0 (from the smallest value on a log axis, which has no 0)
+        const double v = item.values.front(), base = f.Y(logY_ ? f.lo : 0.0), top = f.Y(v);
+        s << "<rect class=\"bar\" data-value=\"" << v << "\" x=\"" << num(cx - half) << "\" y=\""
+          << num(std::min(top, base)) << "\" width=\"" << num(2 * half) << "\" height=\"" << num(std::abs(base - top))
+          << "\" fill=\"" << kPalette[i % kPalette.size()] << "\"/>";
+        if (!item.annotation.empty())
+            s << "<text x=\"" << num(cx) << "\" y=\"" << num(std::min(top, base) - 4) << "\" text-anchor=\"middle\">"
+              << escape(item.annotation) << "</text>";
+        s << "\n";
+    }
+
+    void SvgPlot::drawLine(std::ostream &s, const Frame &f, const Item &item, std::size_t i) const
+    {
+        const std::string &colour = kPalette[i % kPalette.size()];
+        s << "<polyline class=\"line\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.8\" points=\"";
+        for (const auto &p : item.points)
+            if (f.usable(p.second) && f.usableX(p.first))
+                s << num(f.X(p.first)) << "," << num(f.Y(std::clamp(p.second, f.lo, f.hi))) << " ";
+        s << "\"/>\n";
+        const double ly = kTop + 14.0 + 14.0 * double(i);
+        s << "<line x1=\"" << kLeft + 10 << "\" x2=\"" << kLeft + 30 << "\" y1=\"" << ly - 4 << "\" y2=\"" << ly - 4
+          << "\" stroke=\"" << colour << "\" stroke-width=\"2\"/><text x=\"" << kLeft + 36 << "\" y=\"" << ly << "\">"
+          << escape(item.name) << "</text>\n";
+    }
+
+    std::string SvgPlot::svg() const
+    {
+        const Frame f = frame();
+        std::ostringstream s;
+        drawAxes(s, f);
+        for (std::size_t i = 0; i < items_.size(); ++i)
+        {
+            const Item &item = items_[i];
+            if (kind_ != Kind::Line)
+                s << "<text x=\"" << num(f.slotX(i)) << "\" y=\"" << kTop + f.plotH + 16
+                  << "\" text-anchor=\"middle\">" << escape(item.name) << "</text>\n";
+            if (kind_ == Kind::Box)
+                drawBox(s, f, item, i);
+            else if (kind_ == Kind::Bar)
+                drawBar(s, f, item, i);
+            else
+                drawLine(s, f, item, i);
+        }
         s << "</svg>\n";
         return s.str();
     }

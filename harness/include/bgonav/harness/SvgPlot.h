@@ -1,5 +1,6 @@
 #pragma once
 
+#include <iosfwd>
 #include <string>
 #include <utility>
 #include <vector>
@@ -61,7 +62,13 @@ namespace bgonav
             std::vector<std::pair<double, double>> points;  ///< line
             std::string annotation;
         };
+        struct Frame;
         void setKind(Kind kind);
+        Frame frame() const;
+        void drawAxes(std::ostream &s, const Frame &f) const;
+        void drawBox(std::ostream &s, const Frame &f, const Item &item, std::size_t i) const;
+        void drawBar(std::ostream &s, const Frame &f, const Item &item, std::size_t i) const;
+        void drawLine(std::ostream &s, const Frame &f, const Item &item, std::size_t i) const;
 
         std::string title_, yLabel_, xLabel_;
         Kind kind_{Kind::None};
