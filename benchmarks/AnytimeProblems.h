@@ -16,6 +16,7 @@
 #include <Eigen/Core>
 
 #include "VoxelProblems.h"
+#include "bgonav/harness/OmplPathAdapter.h"
 #include "bgonav/harness/PlanRunner.h"
 #include "bgonav/world/OccupancyGrid.h"
 #include "bgonav/world/Scenario.h"
@@ -65,10 +66,7 @@ namespace anytime
         const auto t0 = std::chrono::steady_clock::now();
         const bgonav::ReferencePath spare =
             bgonav::shortestReferencePath2D(*p.world, p.start, p.goal, p.radius + kSpare);
-        bool valid = spare.points.size() >= 2;
-        for (std::size_t i = 1; valid && i < spare.points.size(); ++i)
-            valid = p.world->isSegmentFree({spare.points[i - 1].x(), spare.points[i - 1].y(), 0.},
-                                           {spare.points[i].x(), spare.points[i].y(), 0.}, p.radius);
+        const bool valid = spare.points.size() >= 2 && p.world->isPolylineFree(bgonav::toSpatial(spare.points), p.radius);
         p.references.push_back(
             {lengthText(valid ? "visibility graph at r + 1 mm (a path with 1 mm to spare, every "
                                 "segment checked with World::isSegmentFree at r):"

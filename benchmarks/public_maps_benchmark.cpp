@@ -45,6 +45,7 @@
 #include "BenchmarkStats.h"
 #include "GridPathAudit.h"
 #include "bgonav/harness/BenchSetup.h"
+#include "bgonav/harness/OmplPathAdapter.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
 #include "bgonav/world/OccupancyGrid.h"
@@ -146,17 +147,9 @@ namespace
     bool pathFree(const bgonav::World &world, const bgonav::OccupancyGrid &grid, const og::PathGeometric &path,
                   double radius, bool &disagree)
     {
-        const auto &space = *path.getSpaceInformation()->getStateSpace();
-        std::vector<Eigen::Vector2d> points;
-        bool worldFree = path.getStateCount() >= 2;
-        for (std::size_t i = 0; i < path.getStateCount(); ++i)
-        {
-            points.push_back(bgonav::statePosition(space, path.getState(i)).head<2>());
-            if (i > 0 && worldFree)
-                worldFree = world.isSegmentFree(bgonav::statePosition(space, path.getState(i - 1)),
-                                                bgonav::statePosition(space, path.getState(i)), radius);
-        }
-        const bool gridFree = bgonav::benchmark::pathClearOfGrid(grid, points, radius);
+        const std::vector<Eigen::Vector3d> points = bgonav::pathPoints3(path);
+        const bool worldFree = points.size() >= 2 && world.isPolylineFree(points, radius);
+        const bool gridFree = bgonav::benchmark::pathClearOfGrid(grid, bgonav::toPlanar(points), radius);
         disagree = disagree || worldFree != gridFree;
         return worldFree && gridFree;
     }

@@ -39,6 +39,7 @@
 #include "BenchmarkStats.h"
 #include "VoxelProblems.h"
 #include "bgonav/harness/BenchSetup.h"
+#include "bgonav/harness/OmplPathAdapter.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
 #include "bgonav/world/Scenario.h"
@@ -100,13 +101,8 @@ namespace
     bool pathFree(const bgonav::World &world, const bgonav::VoxelGrid &grid, const og::PathGeometric &path,
                   double radius, std::size_t &disagreements)
     {
-        const auto &space = *path.getSpaceInformation()->getStateSpace();
-        std::vector<Eigen::Vector3d> points;
-        for (std::size_t i = 0; i < path.getStateCount(); ++i)
-            points.push_back(bgonav::statePosition(space, path.getState(i)));
-        bool worldFree = points.size() >= 2;
-        for (std::size_t i = 1; i < points.size() && worldFree; ++i)
-            worldFree = world.isSegmentFree(points[i - 1], points[i], radius);
+        const std::vector<Eigen::Vector3d> points = bgonav::pathPoints3(path);
+        const bool worldFree = points.size() >= 2 && world.isPolylineFree(points, radius);
         const bool audited = voxelAuditPasses(grid, points, radius);
         // The audit is only necessary: it may pass a path the exact check refuses, never the other way round.
         disagreements += worldFree && !audited ? 1 : 0;

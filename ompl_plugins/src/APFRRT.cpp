@@ -9,6 +9,8 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/config/SelfConfig.h>
 
+#include "bgonav/ompl_plugins/TreeSupport.h"
+
 namespace
 {
     double *valuesOf(ompl::base::State *s)
@@ -264,12 +266,8 @@ ompl::base::PlannerStatus bgonav::APFRRT::solve(const ompl::base::PlannerTermina
     if (!solution)
         return ompl::base::PlannerStatus::TIMEOUT;
     lastGoalMotion_ = solution;
-    std::vector<Motion *> chain;
-    for (Motion *m = solution; m; m = m->parent)
-        chain.push_back(m);
     auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
-        path->append((*it)->state);
+    appendFromRoot(*path, solution);
     pdef_->addSolutionPath(path, false, 0.0, getName());
     return ompl::base::PlannerStatus::EXACT_SOLUTION;
 }

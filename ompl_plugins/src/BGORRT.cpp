@@ -9,6 +9,7 @@
 
 #include "bgonav/ompl_plugins/PathPostProcessing.h"
 #include "bgonav/ompl_plugins/TreeNearestNeighbors.h"
+#include "bgonav/ompl_plugins/TreeSupport.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -86,18 +87,7 @@ void bgonav::BGORRT::clear()
 
 const ob::State *bgonav::BGORRT::nearestGoalTarget(const ob::State *p) const
 {
-    const ob::State *best = nullptr;
-    double bestDistance = std::numeric_limits<double>::infinity();
-    for (const auto *g : goalTargets_)
-    {
-        const double d = si_->distance(p, g);
-        if (d < bestDistance)
-        {
-            bestDistance = d;
-            best = g;
-        }
-    }
-    return best;
+    return nearestState(*si_, p, goalTargets_);
 }
 
 bool bgonav::BGORRT::edgeAllowed(const Motion *from, const ob::State *to, bool closing) const
@@ -340,12 +330,8 @@ ob::PlannerStatus bgonav::BGORRT::solve(const ob::PlannerTerminationCondition &p
     }
     lastGoalMotion_ = solution;
 
-    std::vector<Motion *> chain;
-    for (Motion *m = solution; m; m = m->parent)
-        chain.push_back(m);
     auto path = std::make_shared<og::PathGeometric>(si_);
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
-        path->append((*it)->state);
+    appendFromRoot(*path, solution);
     const KinematicConstraints kc = position_ ? settings_.constraints() : KinematicConstraints{};
     postProcessPath(*path, {settings_.getPrune(), settings_.getTighten(), settings_.getSmooth()}, kc, ptc);
     pdef_->addSolutionPath(path, approximate, approximate ? approximationDistance : 0., getName());

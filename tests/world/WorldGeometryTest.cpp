@@ -98,6 +98,18 @@ TEST(WorldGeometry, DegenerateSegmentIsTheSphere)
         EXPECT_EQ(w.isSegmentFree(p2(1, 3), p2(1, 3), r), w.isFree(p2(1, 3), r)) << r;
 }
 
+TEST(WorldGeometry, PolylineIsFreeWhenEverySegmentIs)
+{
+    const World w = squareWorld();
+    // Around the box [2,4]x[2,4] below and to its right: every leg keeps 1 m from it.
+    EXPECT_TRUE(w.isPolylineFree({p2(1, 1), p2(5, 1), p2(5, 5)}, 0.5));
+    // The same route with one leg cut through the box's corner.
+    EXPECT_FALSE(w.isPolylineFree({p2(1, 1), p2(5, 1), p2(3, 5), p2(5, 5)}, 0.5));
+    // A single point or none has no segment to refuse.
+    EXPECT_TRUE(w.isPolylineFree({p2(3, 3)}, 0.5));
+    EXPECT_TRUE(w.isPolylineFree({}, 0.5));
+}
+
 TEST(WorldGeometry, ThreeDimensionalBoxes)
 {
     const World w(3, box3(0, 0, 0, 10, 10, 10), {box3(2, 2, 2, 4, 4, 4)});

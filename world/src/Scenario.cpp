@@ -14,6 +14,7 @@ namespace bgonav
 {
     namespace
     {
+        using detail::formatBox;
         using detail::formatNumber;
         using detail::YamlFields;
 
@@ -23,17 +24,6 @@ namespace bgonav
             if (dimension == 3)
                 s += ", " + formatNumber(p.z());
             return s + ")";
-        }
-
-        std::string formatBox(const Box &b, int dimension)
-        {
-            std::string s = "[" + formatNumber(b.min.x()) + ", " + formatNumber(b.min.y());
-            if (dimension == 3)
-                s += ", " + formatNumber(b.min.z());
-            s += ", " + formatNumber(b.max.x()) + ", " + formatNumber(b.max.y());
-            if (dimension == 3)
-                s += ", " + formatNumber(b.max.z());
-            return s + "]";
         }
 
         /** \brief [min..., max...] as a box, every extent positive. */

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bgonav/world/Errors.h"
+#include "bgonav/world/Geometry.h"
 
 namespace bgonav::detail
 {
@@ -45,5 +46,17 @@ namespace bgonav::detail
         std::ostringstream s;
         s << value;
         return s.str();
+    }
+
+    /** \brief A box as a scenario file writes it, [xmin, ymin, xmax, ymax] (with z in 3D), for messages. */
+    inline std::string formatBox(const Box &b, int dimension)
+    {
+        std::string s = "[" + formatNumber(b.min.x()) + ", " + formatNumber(b.min.y());
+        if (dimension == 3)
+            s += ", " + formatNumber(b.min.z());
+        s += ", " + formatNumber(b.max.x()) + ", " + formatNumber(b.max.y());
+        if (dimension == 3)
+            s += ", " + formatNumber(b.max.z());
+        return s + "]";
     }
 }  // namespace bgonav::detail

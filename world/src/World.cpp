@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 #include <fcl/fcl.h>
 
+#include "TextFile.h"
 #include "bgonav/world/Errors.h"
 
 namespace bgonav
@@ -197,17 +198,6 @@ namespace bgonav
                                             std::to_string(radius));
         }
 
-        std::string describeBox(const Box &b, int dimension)
-        {
-            std::string s = "[" + std::to_string(b.min.x()) + ", " + std::to_string(b.min.y());
-            if (dimension == 3)
-                s += ", " + std::to_string(b.min.z());
-            s += "] .. [" + std::to_string(b.max.x()) + ", " + std::to_string(b.max.y());
-            if (dimension == 3)
-                s += ", " + std::to_string(b.max.z());
-            return s + "]";
-        }
-
         bool hasPositiveExtent(const Box &b, int dimension)
         {
             for (int i = 0; i < dimension; ++i)
@@ -226,7 +216,7 @@ namespace bgonav
             throw InputError("", "dimension", "must be 2 or 3, got " + std::to_string(dimension_));
         if (!hasPositiveExtent(bounds_, dimension_))
             throw InputError("", "bounds", "every extent must be finite and positive, got " +
-                                               describeBox(bounds_, dimension_));
+                                               detail::formatBox(bounds_, dimension_));
         if (dimension_ == 2)
         {
             bounds_.min.z() = 0.0;
@@ -249,7 +239,7 @@ namespace bgonav
             Box &b = obstacles_[i];
             if (!hasPositiveExtent(b, dimension_))
                 throw InputError("", "boxes[" + std::to_string(i) + "]",
-                                 "every extent must be finite and positive, got " + describeBox(b, dimension_));
+                                 "every extent must be finite and positive, got " + detail::formatBox(b, dimension_));
             if (dimension_ == 2)
             {
                 b.min.z() = 0.0;
@@ -297,6 +287,14 @@ namespace bgonav
         // FCL's sphere-box test (collision iff squared distance <= r^2) without its per-pair overhead.
         const ExactSweep sweep{centre, Eigen::Vector3d::Zero(), radius * radius, dimension_};
         return !sweepHits(fcl_->manager, sweep, radius);
+    }
+
+    bool World::isPolylineFree(const std::vector<Eigen::Vector3d> &points, double radius) const
+    {
+        for (std::size_t i = 1; i < points.size(); ++i)
+            if (!isSegmentFree(points[i - 1], points[i], radius))
+                return false;
+        return true;
     }
 
     bool World::isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const

@@ -173,9 +173,7 @@ bgonav::PlanResult bgonav::PlanRunner::run(const PlanRequest &request, std::uint
         result.path = pathPoints3(setup->getSolutionPath());
         result.length = polylineLength(result.path);
         result.turnDegrees = polylineTurnDegrees(result.path);
-        result.pathValid = !result.path.empty();
-        for (std::size_t i = 1; i < result.path.size() && result.pathValid; ++i)
-            result.pathValid = world_->isSegmentFree(result.path[i - 1], result.path[i], scenario_.planningRadius());
+        result.pathValid = !result.path.empty() && world_->isPolylineFree(result.path, scenario_.planningRadius());
     }
 
     ob::PlannerData data(si);

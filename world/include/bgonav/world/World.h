@@ -48,6 +48,10 @@ namespace bgonav
             1e-7 m and would accept motions that just touch or graze a box. */
         bool isSegmentFree(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const;
 
+        /** \brief Every segment of the polyline points[0] -> points[1] -> ... passes isSegmentFree (true for
+            fewer than two points: callers that need a path require two themselves). */
+        bool isPolylineFree(const std::vector<Eigen::Vector3d> &points, double radius) const;
+
         double distance(const Eigen::Vector3d &p) const override;
 
     private:
