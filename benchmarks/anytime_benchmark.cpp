@@ -63,6 +63,7 @@
 #include "BenchmarkProvenance.h"
 #include "BenchmarkStats.h"
 #include "bgonav/harness/BenchSetup.h"
+#include "bgonav/harness/OmplPathAdapter.h"
 #include "bgonav/ompl_plugins/BGORRTConnect.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -111,12 +112,7 @@ namespace
 
     bool pathFree(const bgonav::World &world, const og::PathGeometric &path, double radius)
     {
-        const auto &space = *path.getSpaceInformation()->getStateSpace();
-        for (std::size_t i = 1; i < path.getStateCount(); ++i)
-            if (!world.isSegmentFree(bgonav::statePosition(space, path.getState(i - 1)),
-                                     bgonav::statePosition(space, path.getState(i)), radius))
-                return false;
-        return path.getStateCount() >= 2;
+        return path.getStateCount() >= 2 && world.isPolylineFree(bgonav::pathPoints3(path), radius);
     }
 
     Run runOnce(const Problem &problem, const Config &config, std::uint32_t seed, double budget)
@@ -313,149 +309,145 @@ namespace
                      "[--one-shot-only] [--held-out | --validation | --3d] [--bgo-param KEY=VALUE]... [--out FILE.md]\n";
         return 2;
     }
-} // namespace
+    struct Options
+    {
+        int runs = 50;
+        double budget = 5.0;
+        std::uint32_t seed = 1;
+        bool quick = false;
+        std::string outFile, problemFilter;
+        bool oneShotOnly = false, heldOut = false, validation = false, voxels = false;
+        bgonav::ParamMap bgoParams;
+    };
 
-int main(int argc, char **argv)
-{
-    int runs = 50;
-    double budget = 5.0;
-    std::uint32_t seed = 1;
-    bool quick = false;
-    std::string outFile, problemFilter;
-    bool oneShotOnly = false, heldOut = false, validation = false, voxels = false;
-    std::vector<std::string> bgoAssignments;
-    for (int i = 1; i < argc; ++i)
+    /** \brief Reads the command line into options; returns the exit code of a usage error, or -1. */
+    int parseOptions(int argc, char **argv, Options &o)
     {
-        const std::string arg = argv[i];
-        const bool hasValue = i + 1 < argc;
-        if (arg == "--quick")
-            quick = true;
-        else if (arg == "--runs" && hasValue)
-            runs = std::atoi(argv[++i]);
-        else if (arg == "--budget" && hasValue)
-            budget = std::atof(argv[++i]);
-        else if (arg == "--seed" && hasValue)
-            seed = std::uint32_t(std::atol(argv[++i]));
-        else if (arg == "--out" && hasValue)
-            outFile = argv[++i];
-        else if (arg == "--problem" && hasValue)
-            problemFilter = argv[++i];
-        else if (arg == "--one-shot-only")
-            oneShotOnly = true;
-        else if (arg == "--held-out")
-            heldOut = true;
-        else if (arg == "--validation")
-            validation = true;
-        else if (arg == "--3d")
-            voxels = true;
-        else if (arg == "--bgo-param" && hasValue)
-            bgoAssignments.emplace_back(argv[++i]);
-        else
-            return usage("unknown or incomplete option " + arg);
+        std::vector<std::string> bgoAssignments;
+        for (int i = 1; i < argc; ++i)
+        {
+            const std::string arg = argv[i];
+            const bool hasValue = i + 1 < argc;
+            if (arg == "--quick")
+                o.quick = true;
+            else if (arg == "--runs" && hasValue)
+                o.runs = std::atoi(argv[++i]);
+            else if (arg == "--budget" && hasValue)
+                o.budget = std::atof(argv[++i]);
+            else if (arg == "--seed" && hasValue)
+                o.seed = std::uint32_t(std::atol(argv[++i]));
+            else if (arg == "--out" && hasValue)
+                o.outFile = argv[++i];
+            else if (arg == "--problem" && hasValue)
+                o.problemFilter = argv[++i];
+            else if (arg == "--one-shot-only")
+                o.oneShotOnly = true;
+            else if (arg == "--held-out")
+                o.heldOut = true;
+            else if (arg == "--validation")
+                o.validation = true;
+            else if (arg == "--3d")
+                o.voxels = true;
+            else if (arg == "--bgo-param" && hasValue)
+                bgoAssignments.emplace_back(argv[++i]);
+            else
+                return usage("unknown or incomplete option " + arg);
+        }
+        if (o.runs < 1)
+            return usage("--runs must be at least 1");
+        if (int(o.heldOut) + int(o.validation) + int(o.voxels) > 1)
+            return usage("--held-out, --validation and --3d are different problem sets; give one");
+        if (!(o.budget > 0.))
+            return usage("--budget must be positive");
+        if (o.seed < 1)
+            return usage("--seed must be at least 1");
+        try
+        {
+            o.bgoParams = bgonav::parseParamAssignments(bgoAssignments, "--bgo-param");
+        }
+        catch (const std::exception &e)
+        {
+            return usage(e.what());
+        }
+        if (o.quick)
+        {
+            o.runs = std::min(o.runs, 5);
+            o.budget = std::min(o.budget, 1.0);
+        }
+        return -1;
     }
-    if (runs < 1)
-        return usage("--runs must be at least 1");
-    if (int(heldOut) + int(validation) + int(voxels) > 1)
-        return usage("--held-out, --validation and --3d are different problem sets; give one");
-    if (!(budget > 0.))
-        return usage("--budget must be positive");
-    if (seed < 1)
-        return usage("--seed must be at least 1");
-    bgonav::ParamMap bgoParams;
-    try
-    {
-        bgoParams = bgonav::parseParamAssignments(bgoAssignments, "--bgo-param");
-    }
-    catch (const std::exception &e)
-    {
-        return usage(e.what());
-    }
-    if (quick)
-    {
-        runs = std::min(runs, 5);
-        budget = std::min(budget, 1.0);
-    }
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    const auto wall0 = std::chrono::steady_clock::now();
-    const std::string loadBefore = bgonav::benchmark::loadAverage();
 
-    std::vector<Problem> problems;
-    try
+    /** \brief The paragraph that says what the tables measure. */
+    std::string methodText(const Options &o)
     {
-        const anytime::ProblemSet set = voxels       ? anytime::ProblemSet::Voxels
-                                        : validation ? anytime::ProblemSet::Validation
-                                        : heldOut    ? anytime::ProblemSet::HeldOut
-                                                     : anytime::ProblemSet::Main;
-        problems = anytime::problemSet(set, quick);
+        std::ostringstream md;
+        md << "Time until each planner holds a valid path within 5 % of the best length known, " << o.runs
+           << " runs per planner and problem (run r: seed " << o.seed << " + r for every planner, planners interleaved "
+           << "run by run), budget " << o.budget << " s per run. BGO-RRT-Connect and RRTConnect + simplifyMax produce one "
+           << "path (time = solve, resp. solve + simplify); RRT* and BIT* run for the whole budget and every improvement "
+           << "is timed in OMPL's intermediate-solution callback. Best known = minimum of the feasible references and of "
+           << "every valid path any planner returned in this run. \"t5\" = time to within 5 %; the median over "
+           << "reaching runs ignores the misses, the median with misses as ∞ counts them (the fairer statistic: a "
+           << "planner that reaches 5 % in few runs cannot look fast). Ratios are planner / BGO-RRT-Connect at its "
+           << "defaults (first row; > 1: that row faster). BGO-RRT-Connect's second row is its large-map setting, "
+           << "graph_neighbors " << kLargeMapNeighbors << " and explore_factor " << kLargeMapExplore << " (off by "
+           << "default): the trees grow on to " << kLargeMapExplore << "x their size at the first connection and the "
+           << "path is the shortest over the explored states, each joined to its " << kLargeMapNeighbors
+           << " nearest in each tree. Its third row is anytime mode (anytime 1: graph_neighbors "
+           << bgonav::BGORRTConnect::kAnytimeGraphNeighbors << ", explore_factor 1, anytime_growth " << kAnytimeGrowth
+           << "): the same first path as the defaults (same seed), reported at once, then the trees grow on for the "
+           << "whole budget and the graph over them is searched each time they grew by " << kAnytimeGrowth
+           << ", every shorter path timed in the callback as "
+           << "RRT*'s and BIT*'s are. Lengths are relative to the best known.\n";
+        return md.str();
     }
-    catch (const std::exception &e)
-    {
-        std::cerr << "anytime_benchmark: " << e.what() << std::endl;
-        return 1;
-    }
-    problems.erase(std::remove_if(problems.begin(), problems.end(), [&](const Problem &p)
-                                  { return p.label.find(problemFilter) == std::string::npos; }),
-                   problems.end());
-    if (problems.empty())
-        return usage("no problem label contains '" + problemFilter + "'");
 
-    std::ostringstream md;
-    md << "Time until each planner holds a valid path within 5 % of the best length known, " << runs
-       << " runs per planner and problem (run r: seed " << seed << " + r for every planner, planners interleaved "
-       << "run by run), budget " << budget << " s per run. BGO-RRT-Connect and RRTConnect + simplifyMax produce one "
-       << "path (time = solve, resp. solve + simplify); RRT* and BIT* run for the whole budget and every improvement "
-       << "is timed in OMPL's intermediate-solution callback. Best known = minimum of the feasible references and of "
-       << "every valid path any planner returned in this run. \"t5\" = time to within 5 %; the median over "
-       << "reaching runs ignores the misses, the median with misses as ∞ counts them (the fairer statistic: a "
-       << "planner that reaches 5 % in few runs cannot look fast). Ratios are planner / BGO-RRT-Connect at its "
-       << "defaults (first row; > 1: that row faster). BGO-RRT-Connect's second row is its large-map setting, "
-       << "graph_neighbors " << kLargeMapNeighbors << " and explore_factor " << kLargeMapExplore << " (off by "
-       << "default): the trees grow on to " << kLargeMapExplore << "x their size at the first connection and the "
-       << "path is the shortest over the explored states, each joined to its " << kLargeMapNeighbors
-       << " nearest in each tree. Its third row is anytime mode (anytime 1: graph_neighbors "
-       << bgonav::BGORRTConnect::kAnytimeGraphNeighbors << ", explore_factor 1, anytime_growth " << kAnytimeGrowth
-       << "): the same first path as the defaults (same seed), reported at once, then the trees grow on for the "
-       << "whole budget and the graph over them is searched each time they grew by " << kAnytimeGrowth
-       << ", every shorter path timed in the callback as "
-       << "RRT*'s and BIT*'s are. Lengths are relative to the best known.\n";
-
-    std::vector<std::string> verdicts;
-    for (const Problem &problem : problems)
+    /** \brief The planners of a problem: configsFor()'s, with --bgo-param and --one-shot-only applied. */
+    std::vector<Config> configsToRun(const Problem &problem, const Options &o)
     {
         std::vector<Config> configs = configsFor(problem);
-        for (const auto &[key, value] : bgoParams)
+        for (const auto &[key, value] : o.bgoParams)
             configs.front().params[key] = value;
-        if (!bgoParams.empty())
+        if (!o.bgoParams.empty())
             configs.front().label += " (--bgo-param)";
-        if (oneShotOnly)
+        if (o.oneShotOnly)
             configs.erase(std::remove_if(configs.begin(), configs.end(),
                                          [](const Config &c) { return c.kind == Kind::Anytime && !isBgo(c); }),
                           configs.end());
-        std::vector<std::vector<Run>> results(configs.size());
-        for (int r = 0; r < runs; ++r)
-        {
-            std::cerr << "\r" << problem.label << ": run " << r + 1 << "/" << runs << std::flush;
-            for (std::size_t c = 0; c < configs.size(); ++c)
-                results[c].push_back(runOnce(problem, configs[c], seed + std::uint32_t(r), budget));
-        }
-        std::cerr << std::endl;
+        return configs;
+    }
 
-        double best = kInf;
-        std::string bestSource;
+    /** \brief The best length known for a problem: the feasible references' and every valid path found. */
+    struct BestKnown
+    {
+        double length{kInf};
+        std::string source;
+        double found{kInf};  ///< shortest valid path any planner returned
+        std::string foundBy;
+    };
+
+    BestKnown bestKnown(const Problem &problem, const std::vector<Config> &configs,
+                        const std::vector<std::vector<Run>> &results)
+    {
+        BestKnown b;
         for (const Reference &ref : problem.references)
-            if (ref.feasible && ref.length < best)
-                best = ref.length, bestSource = "reference: " + ref.text;
-        double bestFound = kInf;
-        std::string bestFoundBy;
+            if (ref.feasible && ref.length < b.length)
+                b.length = ref.length, b.source = "reference: " + ref.text;
         for (std::size_t c = 0; c < configs.size(); ++c)
             for (const Run &run : results[c])
-                if (run.valid && run.finalLength < bestFound)
-                    bestFound = run.finalLength, bestFoundBy = configs[c].label;
-        if (bestFound < best)
-            bestSource =
-                anytime::lengthText(("shortest path found in this run, by " + bestFoundBy + ":").c_str(), bestFound),
-            best = bestFound;
+                if (run.valid && run.finalLength < b.found)
+                    b.found = run.finalLength, b.foundBy = configs[c].label;
+        if (b.found < b.length)
+            b.source =
+                anytime::lengthText(("shortest path found in this run, by " + b.foundBy + ":").c_str(), b.found),
+            b.length = b.found;
+        return b;
+    }
 
+    /** \brief A problem's section: its query, references and best length, and one table row per planner. */
+    void writeProblemSection(std::ostringstream &md, const Problem &problem, const std::vector<Config> &configs,
+                             const std::vector<Summary> &summaries, const BestKnown &known)
+    {
         const bool threeD = problem.scenario.dimension == 3;
         auto point = [&](const Eigen::Vector3d &p) {
             std::ostringstream text;
@@ -475,18 +467,15 @@ int main(int argc, char **argv)
         for (const Reference &ref : problem.references)
             md << "- " << ref.text << "\n";
         for (const Reference &ref : problem.references)
-            if (ref.lowerBound && bestFound < ref.length - 1e-6)
+            if (ref.lowerBound && known.found < ref.length - 1e-6)
                 md << "- **WARNING: a path shorter than this lower bound was found; check the validity model**\n";
-        md << "- shortest valid path found in this run: " << fmt("%.3f", bestFound) << " m (" << bestFoundBy << ")\n"
-           << "- **best known: " << fmt("%.3f", best) << " m**, " << bestSource << "; 5 % limit "
-           << fmt("%.3f", kWithin * best) << " m\n\n"
+        md << "- shortest valid path found in this run: " << fmt("%.3f", known.found) << " m (" << known.foundBy << ")\n"
+           << "- **best known: " << fmt("%.3f", known.length) << " m**, " << known.source << "; 5 % limit "
+           << fmt("%.3f", kWithin * known.length) << " m\n\n"
            << "| planner | runs | solved | invalid | within 5 % | median t5, reaching runs (ms) "
               "| median t5, misses = ∞ (ms) | ratio (reaching) | ratio (misses = ∞) | median first solution (ms) "
               "| median first length / best | median final length / best |\n"
               "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-        std::vector<Summary> summaries;
-        for (const auto &r : results)
-            summaries.push_back(summarize(r, best));
         const Summary &bgo = summaries.front();
         for (std::size_t c = 0; c < configs.size(); ++c)
         {
@@ -498,8 +487,13 @@ int main(int argc, char **argv)
                << (c ? ratio(s.missesInfMedian, bgo.missesInfMedian) : "1") << " | " << fmt("%.1f", 1e3 * s.firstTime)
                << " | " << fmt("%.3f", s.firstRatio) << " | " << fmt("%.3f", s.finalRatio) << " |\n";
         }
-        // Each BGO-RRT-Connect row against every OMPL row. Ahead = strictly lower median time to 5 %; with misses
-        // as ∞, two ∞ medians are no lead.
+    }
+
+    /** \brief One verdict line per BGO-RRT-Connect row: is it ahead of every OMPL row on time to 5 %? */
+    void appendVerdicts(std::vector<std::string> &verdicts, const Problem &problem, const std::vector<Config> &configs,
+                        const std::vector<Summary> &summaries, std::uint32_t seed)
+    {
+        // Ahead = strictly lower median time to 5 %; with misses as ∞, two ∞ medians are no lead.
         for (std::size_t b = 0; b < configs.size(); ++b)
         {
             if (!isBgo(configs[b]))
@@ -532,6 +526,59 @@ int main(int argc, char **argv)
                     << ".\n";
             verdicts.push_back(verdict.str());
         }
+    }
+} // namespace
+
+int main(int argc, char **argv)
+{
+    Options o;
+    if (const int code = parseOptions(argc, argv, o); code >= 0)
+        return code;
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const auto wall0 = std::chrono::steady_clock::now();
+    const std::string loadBefore = bgonav::benchmark::loadAverage();
+
+    std::vector<Problem> problems;
+    try
+    {
+        const anytime::ProblemSet set = o.voxels       ? anytime::ProblemSet::Voxels
+                                        : o.validation ? anytime::ProblemSet::Validation
+                                        : o.heldOut    ? anytime::ProblemSet::HeldOut
+                                                       : anytime::ProblemSet::Main;
+        problems = anytime::problemSet(set, o.quick);
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "anytime_benchmark: " << e.what() << std::endl;
+        return 1;
+    }
+    problems.erase(std::remove_if(problems.begin(), problems.end(), [&](const Problem &p)
+                                  { return p.label.find(o.problemFilter) == std::string::npos; }),
+                   problems.end());
+    if (problems.empty())
+        return usage("no problem label contains '" + o.problemFilter + "'");
+
+    std::ostringstream md;
+    md << methodText(o);
+    std::vector<std::string> verdicts;
+    for (const Problem &problem : problems)
+    {
+        const std::vector<Config> configs = configsToRun(problem, o);
+        std::vector<std::vector<Run>> results(configs.size());
+        for (int r = 0; r < o.runs; ++r)
+        {
+            std::cerr << "\r" << problem.label << ": run " << r + 1 << "/" << o.runs << std::flush;
+            for (std::size_t c = 0; c < configs.size(); ++c)
+                results[c].push_back(runOnce(problem, configs[c], o.seed + std::uint32_t(r), o.budget));
+        }
+        std::cerr << std::endl;
+
+        const BestKnown known = bestKnown(problem, configs, results);
+        std::vector<Summary> summaries;
+        for (const auto &r : results)
+            summaries.push_back(summarize(r, known.length));
+        writeProblemSection(md, problem, configs, summaries, known);
+        appendVerdicts(verdicts, problem, configs, summaries, o.seed);
         std::cout << md.str().substr(md.str().rfind("\n### ")) << std::flush;
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -541,14 +588,14 @@ int main(int argc, char **argv)
     const std::string provenance =
         bgonav::benchmark::provenanceLine(bgonav::benchmark::commandLine(argc, argv), wall, loadBefore);
     std::cout << "\n" << md.str().substr(md.str().rfind("\n### Is")) << "\n" << provenance << std::endl;
-    if (!outFile.empty())
+    if (!o.outFile.empty())
     {
-        std::ofstream out(outFile);
+        std::ofstream out(o.outFile);
         out << provenance << " The process is single-threaded: CPU below wall time is other load on the machine.\n\n"
             << md.str();
         if (!out)
         {
-            std::cerr << "anytime_benchmark: cannot write " << outFile << std::endl;
+            std::cerr << "anytime_benchmark: cannot write " << o.outFile << std::endl;
             return 1;
         }
     }

@@ -253,60 +253,110 @@ namespace
                      "[--maps a,b] [--planners a,b] [--seed S] [--out FILE.md] [--csv FILE.csv]\n";
         return 2;
     }
+    struct Options
+    {
+        std::size_t problemsPerMap = 100;
+        double timeLimit = 1.0;
+        // A* is the reference that checks this problem model against the octile optima, so by default it gets the
+        // time to finish every problem (its slowest here is a few seconds); "success within" compares at the common
+        // limit.
+        double latticeTimeLimit = 10.0;
+        std::vector<std::string> planners{"bgo-rrt-connect", "rrt-connect", "astar"};
+        std::vector<std::string> mapFilter;
+        std::uint32_t seed = 1;
+        std::string outFile, csvFile;
+    };
+
+    /** Reads the command line into o; returns the exit code of a usage error, or -1. */
+    int parseOptions(int argc, char **argv, Options &o)
+    {
+        bool quick = false;
+        for (int i = 1; i < argc; ++i)
+        {
+            const std::string arg = argv[i];
+            const bool hasValue = i + 1 < argc;
+            if (arg == "--quick")
+                quick = true;
+            else if (arg == "--problems" && hasValue)
+                o.problemsPerMap = std::size_t(std::max(1, std::atoi(argv[++i])));
+            else if (arg == "--time-limit" && hasValue)
+                o.timeLimit = std::atof(argv[++i]);
+            else if (arg == "--astar-time-limit" && hasValue)
+                o.latticeTimeLimit = std::atof(argv[++i]);
+            else if (arg == "--maps" && hasValue)
+                o.mapFilter = splitList(argv[++i]);
+            else if (arg == "--planners" && hasValue)
+                o.planners = splitList(argv[++i]);
+            else if (arg == "--seed" && hasValue)
+                o.seed = std::uint32_t(std::max(1, std::atoi(argv[++i])));
+            else if (arg == "--out" && hasValue)
+                o.outFile = argv[++i];
+            else if (arg == "--csv" && hasValue)
+                o.csvFile = argv[++i];
+            else
+                return usage(("unknown or incomplete option " + arg).c_str());
+        }
+        if (!(o.timeLimit > 0.0))
+            return usage("--time-limit must be positive");
+        if (!(o.latticeTimeLimit > 0.0))
+            return usage("--astar-time-limit must be positive");
+        for (const auto &name : o.mapFilter)
+            if (std::none_of(kMaps.begin(), kMaps.end(), [&](const MapSet &m) { return m.label == name; }))
+                return usage(("no map '" + name + "' (see kMaps for the labels)").c_str());
+        if (quick)
+        {
+            o.problemsPerMap = std::min<std::size_t>(o.problemsPerMap, 5);
+            if (o.mapFilter.empty())
+                o.mapFilter = {"den312d", "AcrosstheCape (any-angle)"};
+        }
+        return -1;
+    }
+
+    /** The scenario the planners see on a Moving AI map: its blocked cells merged into boxes, radius 0. */
+    bgonav::Scenario mapScenario(const MapSet &set, const bgonav::OccupancyGrid &grid)
+    {
+        bgonav::Scenario scenario;
+        scenario.file = set.mapFile;
+        scenario.dimension = 2;
+        scenario.bounds = grid.bounds();
+        scenario.boxes = bgonav::mergeOccupiedCells(grid);
+        scenario.uavRadius = 0.0;
+        scenario.inflation = 0.0;
+        scenario.grid = grid;
+        return scenario;
+    }
+
+    /** Adds a map's row to the pooled row of the same name (a new one the first time). */
+    void pool(std::vector<std::string> &rowNames, std::vector<Tally> &pooled, const std::string &name,
+              const Tally &tally)
+    {
+        const auto index = std::size_t(std::find(rowNames.begin(), rowNames.end(), name) - rowNames.begin());
+        if (index == rowNames.size())
+        {
+            rowNames.push_back(name);
+            pooled.emplace_back();
+        }
+        Tally &all = pooled[index];
+        all.problems += tally.problems, all.success += tally.success, all.timeouts += tally.timeouts;
+        all.withinCommonLimit += tally.withinCommonLimit;
+        all.invalid += tally.invalid, all.other += tally.other, all.belowOptimum += tally.belowOptimum;
+        all.times.insert(all.times.end(), tally.times.begin(), tally.times.end());
+        all.ratios.insert(all.ratios.end(), tally.ratios.begin(), tally.ratios.end());
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
     const auto begin = std::chrono::steady_clock::now();
     const std::string loadBefore = bgonav::benchmark::loadAverage();
-    std::size_t problemsPerMap = 100;
-    double timeLimit = 1.0;
-    // A* is the reference that checks this problem model against the octile optima, so by default it gets the
-    // time to finish every problem (its slowest here is a few seconds); "success within" compares at the common limit.
-    double latticeTimeLimit = 10.0;
-    std::vector<std::string> planners{"bgo-rrt-connect", "rrt-connect", "astar"};
-    std::vector<std::string> mapFilter;
-    std::uint32_t seed = 1;
-    std::string outFile, csvFile;
-    bool quick = false;
-    for (int i = 1; i < argc; ++i)
-    {
-        const std::string arg = argv[i];
-        const bool hasValue = i + 1 < argc;
-        if (arg == "--quick")
-            quick = true;
-        else if (arg == "--problems" && hasValue)
-            problemsPerMap = std::size_t(std::max(1, std::atoi(argv[++i])));
-        else if (arg == "--time-limit" && hasValue)
-            timeLimit = std::atof(argv[++i]);
-        else if (arg == "--astar-time-limit" && hasValue)
-            latticeTimeLimit = std::atof(argv[++i]);
-        else if (arg == "--maps" && hasValue)
-            mapFilter = splitList(argv[++i]);
-        else if (arg == "--planners" && hasValue)
-            planners = splitList(argv[++i]);
-        else if (arg == "--seed" && hasValue)
-            seed = std::uint32_t(std::max(1, std::atoi(argv[++i])));
-        else if (arg == "--out" && hasValue)
-            outFile = argv[++i];
-        else if (arg == "--csv" && hasValue)
-            csvFile = argv[++i];
-        else
-            return usage(("unknown or incomplete option " + arg).c_str());
-    }
-    if (!(timeLimit > 0.0))
-        return usage("--time-limit must be positive");
-    if (!(latticeTimeLimit > 0.0))
-        return usage("--astar-time-limit must be positive");
-    for (const auto &name : mapFilter)
-        if (std::none_of(kMaps.begin(), kMaps.end(), [&](const MapSet &m) { return m.label == name; }))
-            return usage(("no map '" + name + "' (see kMaps for the labels)").c_str());
-    if (quick)
-    {
-        problemsPerMap = std::min<std::size_t>(problemsPerMap, 5);
-        if (mapFilter.empty())
-            mapFilter = {"den312d", "AcrosstheCape (any-angle)"};
-    }
+    Options o;
+    if (const int code = parseOptions(argc, argv, o); code >= 0)
+        return code;
+    const std::size_t problemsPerMap = o.problemsPerMap;
+    const double timeLimit = o.timeLimit, latticeTimeLimit = o.latticeTimeLimit;
+    const std::uint32_t seed = o.seed;
+    const std::vector<std::string> &planners = o.planners, &mapFilter = o.mapFilter;
+    const std::string &outFile = o.outFile, &csvFile = o.csvFile;
     auto isLattice = [](const std::string &planner) { return planner == "astar" || planner == "dijkstra"; };
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const std::string dataDir = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/";
@@ -328,14 +378,7 @@ int main(int argc, char **argv)
         if (!mapFilter.empty() && std::find(mapFilter.begin(), mapFilter.end(), set.label) == mapFilter.end())
             continue;
         const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(dataDir + set.mapFile, 1.0);
-        bgonav::Scenario scenario;
-        scenario.file = set.mapFile;
-        scenario.dimension = 2;
-        scenario.bounds = grid.bounds();
-        scenario.boxes = bgonav::mergeOccupiedCells(grid);
-        scenario.uavRadius = 0.0;
-        scenario.inflation = 0.0;
-        scenario.grid = grid;
+        const bgonav::Scenario scenario = mapScenario(set, grid);
         auto world = std::make_shared<const bgonav::World>(scenario.makeWorld());
         const std::vector<Problem> problems = spread(readScenario(dataDir + set.scenFile), problemsPerMap);
         const std::string size = std::to_string(grid.width) + "x" + std::to_string(grid.height);
@@ -375,18 +418,7 @@ int main(int argc, char **argv)
                 table << tableRow(set.label, size, set.reference, name, *tally);
                 if (set.reference != "octile")
                     continue;
-                const auto index = std::size_t(std::find(rowNames.begin(), rowNames.end(), name) - rowNames.begin());
-                if (index == rowNames.size())
-                {
-                    rowNames.push_back(name);
-                    pooled.emplace_back();
-                }
-                Tally &all = pooled[index];
-                all.problems += tally->problems, all.success += tally->success, all.timeouts += tally->timeouts;
-                all.withinCommonLimit += tally->withinCommonLimit;
-                all.invalid += tally->invalid, all.other += tally->other, all.belowOptimum += tally->belowOptimum;
-                all.times.insert(all.times.end(), tally->times.begin(), tally->times.end());
-                all.ratios.insert(all.ratios.end(), tally->ratios.begin(), tally->ratios.end());
+                pool(rowNames, pooled, name, *tally);
             }
             std::cerr << "  " << planner << ": " << raw.success << "/" << problems.size() << " in "
                       << fmt("%.0f", std::chrono::duration<double>(std::chrono::steady_clock::now() - plannerBegin)

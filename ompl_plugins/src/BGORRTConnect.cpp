@@ -13,6 +13,7 @@
 #include "bgonav/ompl_plugins/ExploredGraph.h"
 #include "bgonav/ompl_plugins/PathPostProcessing.h"
 #include "bgonav/ompl_plugins/TreeNearestNeighbors.h"
+#include "bgonav/ompl_plugins/TreeSupport.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
 
 namespace ob = ompl::base;
@@ -191,19 +192,7 @@ const ob::State *bgonav::BGORRTConnect::attractionTarget(const Motion *nmotion, 
         const TreeData &other = startSide ? tGoal_ : tStart_;
         return other->size() == 0 ? nullptr : other->nearest(const_cast<Motion *>(nmotion))->state;
     }
-    const std::vector<const ob::State *> &roots = startSide ? goalRoots_ : startRoots_;
-    const ob::State *best = nullptr;
-    double bestDistance = std::numeric_limits<double>::infinity();
-    for (const auto *r : roots)
-    {
-        const double d = si_->distance(nmotion->state, r);
-        if (d < bestDistance)
-        {
-            bestDistance = d;
-            best = r;
-        }
-    }
-    return best;
+    return nearestState(*si_, nmotion->state, startSide ? goalRoots_ : startRoots_);
 }
 
 bgonav::BGORRTConnect::GrowState bgonav::BGORRTConnect::growTree(TreeData &tree, TreeGrowingInfo &tgi,
@@ -259,6 +248,46 @@ bgonav::BGORRTConnect::GrowState bgonav::BGORRTConnect::growTree(TreeData &tree,
     return reach ? REACHED : ADVANCED;
 }
 
+struct bgonav::BGORRTConnect::ExploredRoadmap
+{
+    explicit ExploredRoadmap(const ob::SpaceInformationPtr &si) : graph(si)
+    {
+    }
+    ExploredGraph graph;
+    std::unordered_map<const Motion *, std::size_t> index;
+    std::size_t bridgesAdded{0};
+    // Length, before post-processing, of the route the last search returned (infinite before the first).
+    double lastRouteLength{std::numeric_limits<double>::infinity()};
+};
+
+// Everything one solve() call carries from one iteration to the next.
+struct bgonav::BGORRTConnect::SolveContext
+{
+    SolveContext(const ob::SpaceInformationPtr &si, ob::GoalSampleableRegion *goalRegion,
+                 const ob::PlannerTerminationCondition &condition)
+      : goal(goalRegion), ptc(condition), tgi{si->allocState(), nullptr, true}, rmotion(new Motion(si))
+    {
+    }
+    ob::GoalSampleableRegion *goal;
+    const ob::PlannerTerminationCondition &ptc;
+    TreeGrowingInfo tgi;
+    Motion *rmotion;
+    // Connections made by earlier solve() calls stay in the trees (and in the graph); this call's path starts
+    // from its own first one.
+    std::size_t firstBridge{0};
+    // Tree size (both trees' states) at which the exploration ends or the next anytime stage is due.
+    std::size_t exploreTarget{0};
+    std::shared_ptr<og::PathGeometric> firstPath;
+    KinematicConstraints kc;
+    PostProcessingSteps steps{};
+    bool useGraph{false};
+    bool anytime{false};
+    double bestLength{std::numeric_limits<double>::infinity()};
+    bool solved{false};
+    bool objectiveSatisfied{false};
+    std::unique_ptr<ExploredRoadmap> roadmap;
+};
+
 ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondition &ptc)
 {
     checkValidity();
@@ -269,13 +298,7 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
         return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     }
     while (const ob::State *st = pis_.nextStart())
-    {
-        auto *motion = new Motion(si_);
-        si_->copyState(motion->state, st);
-        motion->root = motion->state;
-        tStart_->add(motion);
-        startRoots_.push_back(motion->state);
-    }
+        addRoot(tStart_, startRoots_, st);
     if (tStart_->size() == 0)
     {
         OMPL_ERROR("%s: Motion planning start tree could not be initialized!", getName().c_str());
@@ -294,197 +317,212 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
     OMPL_INFORM("%s: Starting planning with %d states already in datastructure", getName().c_str(),
                 static_cast<int>(tStart_->size() + tGoal_->size()));
 
-    TreeGrowingInfo tgi{si_->allocState(), nullptr, true};
-    auto *rmotion = new Motion(si_);
-    ob::State *rstate = rmotion->state;
-    bool solved = false;
-    bool noGoal = false;
-    // Connections made by earlier solve() calls stay in the trees (and in the graph); this call's path starts
-    // from its own first one.
-    const std::size_t firstBridge = bridges_.size();
-    std::size_t exploreTarget = 0;
-    std::shared_ptr<og::PathGeometric> firstPath;
-    const KinematicConstraints kc = position_ ? settings_.constraints() : KinematicConstraints{};
-    const PostProcessingSteps steps{settings_.getPrune(), settings_.getTighten(), settings_.getSmooth()};
+    SolveContext ctx(si_, goal, ptc);
+    ctx.firstBridge = bridges_.size();
+    ctx.kc = position_ ? settings_.constraints() : KinematicConstraints{};
+    ctx.steps = {settings_.getPrune(), settings_.getTighten(), settings_.getSmooth()};
     // The graph search joins states without the turn test, so it is left out under kinematic constraints.
-    const bool useGraph = graphNeighbors_ > 0 && !kc.any();
-    const bool anytime = anytime_ && useGraph;
-    const double goalBias = settings_.getGoalBias();
-    double bestLength = std::numeric_limits<double>::infinity();
-    bool objectiveSatisfied = false;
-    const auto roadmap = useGraph ? std::make_unique<ExploredRoadmap>(si_) : nullptr;
-    // Reports a processed path: the problem definition keeps it, the intermediate-solution callback (as RRT*
-    // and BIT* call it) hears of it. Only a shorter path than the best so far is reported.
-    auto report = [&](const std::shared_ptr<og::PathGeometric> &path)
-    {
-        const double length = path->length();
-        if (!(length < bestLength))
-            return;
-        bestLength = length;
-        pdef_->addSolutionPath(path, false, 0., getName());
-        solved = true;
-        const ob::OptimizationObjectivePtr objective = pdef_->hasOptimizationObjective()
-                                                           ? pdef_->getOptimizationObjective()
-                                                           : nullptr;
-        const ob::Cost cost = objective ? path->cost(objective) : ob::Cost(length);
-        objectiveSatisfied = objective && objective->isSatisfied(cost);
-        if (const auto &callback = pdef_->getIntermediateSolutionCallback())
-        {
-            const std::vector<ob::State *> &states = path->getStates();
-            callback(this, std::vector<const ob::State *>(states.begin(), states.end()), cost);
-        }
-    };
-    // The path of this call's first connection, replaced by the explored graph's when that search completes;
-    // processed and reported unless it is the unchanged first path, which is reported already.
-    auto reportConnectionPath = [&]
-    {
-        const auto [startMotion, goalMotion] = bridges_[firstBridge];
-        auto path = treePath(startMotion, goalMotion);
-        const bool graphed = useGraph && shortestExploredPath(*roadmap, *path, startMotion, goalMotion, ptc);
-        if (!firstPath || graphed)
-        {
-            postProcessPath(*path, steps, kc, ptc);
-            report(path);
-        }
-    };
+    ctx.useGraph = graphNeighbors_ > 0 && !ctx.kc.any();
+    ctx.anytime = anytime_ && ctx.useGraph;
+    if (ctx.useGraph)
+        ctx.roadmap = std::make_unique<ExploredRoadmap>(si_);
 
-    while (!ptc && !objectiveSatisfied)
+    bool noGoal = false;
+    while (!ptc && !ctx.objectiveSatisfied)
     {
-        if (anytime && firstPath && tStart_->size() + tGoal_->size() >= exploreTarget)
+        if (ctx.anytime && ctx.firstPath && tStart_->size() + tGoal_->size() >= ctx.exploreTarget)
         {
             // One anytime stage: the shortest path over everything explored so far; the next after anytime_growth
             // times the states.
-            reportConnectionPath();
-            exploreTarget = std::max(exploreTarget + 1, static_cast<std::size_t>(std::ceil(
-                                                            anytimeGrowth_ * static_cast<double>(exploreTarget))));
+            reportConnectionPath(ctx);
+            ctx.exploreTarget = std::max(ctx.exploreTarget + 1, static_cast<std::size_t>(std::ceil(
+                                                                    anytimeGrowth_ * static_cast<double>(ctx.exploreTarget))));
             continue;
         }
-        TreeData &tree = startTree_ ? tStart_ : tGoal_;
-        tgi.start = startTree_;
-        startTree_ = !startTree_;
-        TreeData &otherTree = startTree_ ? tStart_ : tGoal_;
-
-        if (tGoal_->size() == 0 || pis_.getSampledGoalsCount() < tGoal_->size() / 2)
-        {
-            const ob::State *st = tGoal_->size() == 0 ? pis_.nextGoal(ptc) : pis_.nextGoal();
-            if (st)
-            {
-                auto *motion = new Motion(si_);
-                si_->copyState(motion->state, st);
-                motion->root = motion->state;
-                tGoal_->add(motion);
-                goalRoots_.push_back(motion->state);
-            }
-            if (tGoal_->size() == 0)
-            {
-                OMPL_ERROR("%s: Unable to sample any valid states for goal tree", getName().c_str());
-                noGoal = true;
-                break;
-            }
-        }
-
-        const std::vector<const ob::State *> &otherRoots = tgi.start ? goalRoots_ : startRoots_;
-        if (!otherRoots.empty() && rng_.uniform01() < goalBias)
-            si_->copyState(rstate, otherRoots[rng_.uniformInt(0, static_cast<int>(otherRoots.size()) - 1)]);
-        else
-            sampler_->sampleUniform(rstate);
-
-        AttractionSchedule &schedule = tgi.start ? startSchedule_ : goalSchedule_;
-        const GrowState gs = growTree(tree, tgi, rmotion, true);
-        if (gs == TRAPPED)
-        {
-            schedule.onFailure();
-            ++failedExtensions_;
-            continue;
-        }
-        Motion *addedMotion = tgi.xmotion;
-        if (const ob::State *target = attractionTarget(addedMotion, tgi.start))
-            schedule.onNewNode(si_->distance(addedMotion->state, target));
-
-        // CONNECT: the other tree grows greedily (unattracted) toward the new node.
-        si_->copyState(rstate, addedMotion->state);
-        tgi.start = !tgi.start;
-        GrowState gsc = ADVANCED;
-        Motion *knownNearest = nullptr;
-        while (gsc == ADVANCED && !ptc)
-        {
-            gsc = growTree(otherTree, tgi, rmotion, false, knownNearest);
-            // Every node of the tree is at least nearestDistance from the target (that node was the nearest);
-            // a new node strictly closer is therefore the nearest one, exactly what the next query would return.
-            knownNearest = nullptr;
-            if (gsc == ADVANCED && si_->distance(tgi.xmotion->state, rmotion->state) < tgi.nearestDistance)
-                knownNearest = tgi.xmotion;
-        }
-        // Restore the side even if the connect was TRAPPED (fixed in OMPL after 1.5.2).
-        tgi.start = !tgi.start;
-
-        if (gsc != REACHED)
-            continue;
-        Motion *startMotion = tgi.start ? addedMotion : tgi.xmotion;
-        Motion *goalMotion = tgi.start ? tgi.xmotion : addedMotion;
-        if (!junctionAllowed(startMotion, goalMotion) || !goal->isStartGoalPairValid(startMotion->root, goalMotion->root))
-            continue;
-        // The two motions hold the same state; keep it once.
-        if (startMotion->parent)
-            startMotion = startMotion->parent;
-        else
-            goalMotion = goalMotion->parent;
-        bridges_.emplace_back(startMotion, goalMotion);
-        if (bridges_.size() == firstBridge + 1)
-            exploreTarget = static_cast<std::size_t>(
-                std::ceil(exploreFactor_ * static_cast<double>(tStart_->size() + tGoal_->size())));
-        // With the graph search, states grown after the first connection are more routes to choose from.
-        if (!useGraph || (!anytime && tStart_->size() + tGoal_->size() >= exploreTarget))
+        const Iteration outcome = iterate(ctx);
+        noGoal = outcome == Iteration::NoGoal;
+        if (outcome != Iteration::Continue)
             break;
-        if (!firstPath)
-        {
-            // The first connection's path is a solution already: a budget that runs out while the trees
-            // explore still returns it, processed.
-            firstPath = treePath(startMotion, goalMotion);
-            postProcessPath(*firstPath, steps, kc, ptc);
-            report(firstPath);
-        }
     }
 
     // Anytime mode searched at its stages; a search here would only meet the termination condition.
-    if (bridges_.size() > firstBridge && !anytime)
-        reportConnectionPath();
+    if (bridges_.size() > ctx.firstBridge && !ctx.anytime)
+        reportConnectionPath(ctx);
 
-    si_->freeState(tgi.xstate);
-    si_->freeState(rstate);
-    delete rmotion;
+    si_->freeState(ctx.tgi.xstate);
+    si_->freeState(ctx.rmotion->state);
+    delete ctx.rmotion;
     OMPL_INFORM("%s: Created %u states (%u start + %u goal)", getName().c_str(), tStart_->size() + tGoal_->size(),
                 tStart_->size(), tGoal_->size());
-    if (solved)
+    if (ctx.solved)
         return ob::PlannerStatus::EXACT_SOLUTION;
     return noGoal ? ob::PlannerStatus::INVALID_GOAL : ob::PlannerStatus::TIMEOUT;
+}
+
+bgonav::BGORRTConnect::Motion *bgonav::BGORRTConnect::addRoot(TreeData &tree,
+                                                              std::vector<const ob::State *> &roots,
+                                                              const ob::State *state)
+{
+    auto *motion = new Motion(si_);
+    si_->copyState(motion->state, state);
+    motion->root = motion->state;
+    tree->add(motion);
+    roots.push_back(motion->state);
+    return motion;
+}
+
+bgonav::BGORRTConnect::Iteration bgonav::BGORRTConnect::iterate(SolveContext &ctx)
+{
+    TreeGrowingInfo &tgi = ctx.tgi;
+    TreeData &tree = startTree_ ? tStart_ : tGoal_;
+    tgi.start = startTree_;
+    startTree_ = !startTree_;
+    TreeData &otherTree = startTree_ ? tStart_ : tGoal_;
+
+    // As RRTConnect: a new goal state while the goal tree is small against the goals sampled so far.
+    if (tGoal_->size() == 0 || pis_.getSampledGoalsCount() < tGoal_->size() / 2)
+    {
+        if (const ob::State *st = tGoal_->size() == 0 ? pis_.nextGoal(ctx.ptc) : pis_.nextGoal())
+            addRoot(tGoal_, goalRoots_, st);
+        if (tGoal_->size() == 0)
+        {
+            OMPL_ERROR("%s: Unable to sample any valid states for goal tree", getName().c_str());
+            return Iteration::NoGoal;
+        }
+    }
+
+    Motion *addedMotion = extendActiveTree(tree, tgi, ctx.rmotion);
+    if (!addedMotion)
+        return Iteration::Continue;
+    // CONNECT: the other tree grows greedily (unattracted) toward the new node.
+    si_->copyState(ctx.rmotion->state, addedMotion->state);
+    tgi.start = !tgi.start;
+    const GrowState gsc = connectTree(otherTree, tgi, ctx.rmotion, ctx.ptc);
+    // Restore the side even if the connect was TRAPPED (fixed in OMPL after 1.5.2).
+    tgi.start = !tgi.start;
+    if (gsc != REACHED)
+        return Iteration::Continue;
+
+    Motion *startMotion = tgi.start ? addedMotion : tgi.xmotion;
+    Motion *goalMotion = tgi.start ? tgi.xmotion : addedMotion;
+    if (!junctionAllowed(startMotion, goalMotion) ||
+        !ctx.goal->isStartGoalPairValid(startMotion->root, goalMotion->root))
+        return Iteration::Continue;
+    return onConnection(ctx, startMotion, goalMotion) ? Iteration::Done : Iteration::Continue;
+}
+
+bgonav::BGORRTConnect::Motion *bgonav::BGORRTConnect::extendActiveTree(TreeData &tree, TreeGrowingInfo &tgi,
+                                                                       Motion *rmotion)
+{
+    ob::State *rstate = rmotion->state;
+    const std::vector<const ob::State *> &otherRoots = tgi.start ? goalRoots_ : startRoots_;
+    if (!otherRoots.empty() && rng_.uniform01() < settings_.getGoalBias())
+        si_->copyState(rstate, otherRoots[rng_.uniformInt(0, static_cast<int>(otherRoots.size()) - 1)]);
+    else
+        sampler_->sampleUniform(rstate);
+
+    AttractionSchedule &schedule = tgi.start ? startSchedule_ : goalSchedule_;
+    if (growTree(tree, tgi, rmotion, true) == TRAPPED)
+    {
+        schedule.onFailure();
+        ++failedExtensions_;
+        return nullptr;
+    }
+    Motion *addedMotion = tgi.xmotion;
+    if (const ob::State *target = attractionTarget(addedMotion, tgi.start))
+        schedule.onNewNode(si_->distance(addedMotion->state, target));
+    return addedMotion;
+}
+
+bgonav::BGORRTConnect::GrowState bgonav::BGORRTConnect::connectTree(TreeData &tree, TreeGrowingInfo &tgi,
+                                                                    Motion *rmotion,
+                                                                    const ob::PlannerTerminationCondition &ptc)
+{
+    GrowState gsc = ADVANCED;
+    Motion *knownNearest = nullptr;
+    while (gsc == ADVANCED && !ptc)
+    {
+        gsc = growTree(tree, tgi, rmotion, false, knownNearest);
+        // Every node of the tree is at least nearestDistance from the target (that node was the nearest);
+        // a new node strictly closer is therefore the nearest one, exactly what the next query would return,
+        // so the query is skipped.
+        knownNearest = nullptr;
+        if (gsc == ADVANCED && si_->distance(tgi.xmotion->state, rmotion->state) < tgi.nearestDistance)
+            knownNearest = tgi.xmotion;
+    }
+    return gsc;
+}
+
+bool bgonav::BGORRTConnect::onConnection(SolveContext &ctx, Motion *startMotion, Motion *goalMotion)
+{
+    // The two motions hold the same state; keep it once.
+    if (startMotion->parent)
+        startMotion = startMotion->parent;
+    else
+        goalMotion = goalMotion->parent;
+    bridges_.emplace_back(startMotion, goalMotion);
+    if (bridges_.size() == ctx.firstBridge + 1)
+        ctx.exploreTarget = static_cast<std::size_t>(
+            std::ceil(exploreFactor_ * static_cast<double>(tStart_->size() + tGoal_->size())));
+    // With the graph search, states grown after the first connection are more routes to choose from.
+    if (!ctx.useGraph || (!ctx.anytime && tStart_->size() + tGoal_->size() >= ctx.exploreTarget))
+        return true;
+    if (!ctx.firstPath)
+    {
+        // The first connection's path is a solution already: a budget that runs out while the trees
+        // explore still returns it, processed.
+        ctx.firstPath = treePath(startMotion, goalMotion);
+        postProcessPath(*ctx.firstPath, ctx.steps, ctx.kc, ctx.ptc);
+        report(ctx, ctx.firstPath);
+    }
+    return false;
+}
+
+void bgonav::BGORRTConnect::report(SolveContext &ctx, const std::shared_ptr<og::PathGeometric> &path)
+{
+    // Only a path shorter than the best so far is reported: the problem definition keeps it and the
+    // intermediate-solution callback hears of it, as RRT* and BIT* call it.
+    const double length = path->length();
+    if (!(length < ctx.bestLength))
+        return;
+    ctx.bestLength = length;
+    pdef_->addSolutionPath(path, false, 0., getName());
+    ctx.solved = true;
+    const ob::OptimizationObjectivePtr objective =
+        pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective() : nullptr;
+    const ob::Cost cost = objective ? path->cost(objective) : ob::Cost(length);
+    ctx.objectiveSatisfied = objective && objective->isSatisfied(cost);
+    if (const auto &callback = pdef_->getIntermediateSolutionCallback())
+    {
+        const std::vector<ob::State *> &states = path->getStates();
+        callback(this, std::vector<const ob::State *>(states.begin(), states.end()), cost);
+    }
+}
+
+void bgonav::BGORRTConnect::reportConnectionPath(SolveContext &ctx)
+{
+    // The path of this call's first connection, replaced by the explored graph's when that search completes;
+    // processed and reported unless it is the unchanged first path, which is reported already.
+    const auto [startMotion, goalMotion] = bridges_[ctx.firstBridge];
+    auto path = treePath(startMotion, goalMotion);
+    const bool graphed =
+        ctx.useGraph && shortestExploredPath(*ctx.roadmap, *path, startMotion, goalMotion, ctx.ptc);
+    if (!ctx.firstPath || graphed)
+    {
+        postProcessPath(*path, ctx.steps, ctx.kc, ctx.ptc);
+        report(ctx, path);
+    }
 }
 
 std::shared_ptr<og::PathGeometric> bgonav::BGORRTConnect::treePath(const Motion *startMotion,
                                                                   const Motion *goalMotion) const
 {
-    std::vector<const Motion *> startChain;
-    for (const Motion *m = startMotion; m; m = m->parent)
-        startChain.push_back(m);
     auto path = std::make_shared<og::PathGeometric>(si_);
-    for (auto it = startChain.rbegin(); it != startChain.rend(); ++it)
-        path->append((*it)->state);
+    appendFromRoot(*path, startMotion);
     for (const Motion *m = goalMotion; m; m = m->parent)
         path->append(m->state);
     return path;
 }
-
-struct bgonav::BGORRTConnect::ExploredRoadmap
-{
-    explicit ExploredRoadmap(const ob::SpaceInformationPtr &si) : graph(si)
-    {
-    }
-    ExploredGraph graph;
-    std::unordered_map<const Motion *, std::size_t> index;
-    std::size_t bridgesAdded{0};
-    // Length, before post-processing, of the route the last search returned (infinite before the first).
-    double lastRouteLength{std::numeric_limits<double>::infinity()};
-};
 
 bool bgonav::BGORRTConnect::shortestExploredPath(ExploredRoadmap &roadmap, og::PathGeometric &path,
                                                  const Motion *startMotion, const Motion *goalMotion,

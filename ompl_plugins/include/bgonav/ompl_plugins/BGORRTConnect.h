@@ -182,6 +182,36 @@ namespace bgonav
         /** \brief Attraction target for an extension from nmotion of the given tree (nullptr: none). */
         const ompl::base::State *attractionTarget(const Motion *nmotion, bool startSide) const;
 
+        /** \brief What one solve() call carries between its iterations. */
+        struct SolveContext;
+        enum class Iteration
+        {
+            Continue,  ///< go on growing
+            Done,      ///< the trees connected and the call's path is due
+            NoGoal     ///< no valid goal state could be sampled
+        };
+        /** \brief One iteration of solve(): a goal state if due, an extension of the active tree, and the
+            other tree's connect step toward the new node. */
+        Iteration iterate(SolveContext &ctx);
+        /** \brief A new root of tree holding a copy of state, also listed in roots. */
+        Motion *addRoot(TreeData &tree, std::vector<const ompl::base::State *> &roots, const ompl::base::State *state);
+        /** \brief The attracted extension step of tree toward a sample (goal-biased toward the other tree's
+            roots); the new node, or nullptr when the step failed. */
+        Motion *extendActiveTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion);
+        /** \brief RRT-Connect's connect loop: tree steps greedily toward rmotion until it reaches it or is
+            trapped. */
+        GrowState connectTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion,
+                              const ompl::base::PlannerTerminationCondition &ptc);
+        /** \brief Records a connection of the two trees; true when solve() should stop growing (no graph, or
+            the exploration reached its size). */
+        bool onConnection(SolveContext &ctx, Motion *startMotion, Motion *goalMotion);
+        /** \brief Adds path to the problem definition and tells the intermediate-solution callback, if it is
+            shorter than every path this call reported before. */
+        void report(SolveContext &ctx, const std::shared_ptr<ompl::geometric::PathGeometric> &path);
+        /** \brief Processes and reports the path through this call's first connection (the explored graph's when
+            the graph is on). */
+        void reportConnectionPath(SolveContext &ctx);
+
         BGOSettings settings_;
         bool attractToNearest_{false};
         ompl::base::StateSamplerPtr sampler_;

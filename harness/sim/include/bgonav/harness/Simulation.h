@@ -43,6 +43,20 @@ namespace bgonav::harness
                       const std::vector<Eigen::Vector2d> &keyPoints, std::uint64_t seed) const;
 
     private:
+        struct Flight;
+        /** \brief Appends the flight's present state to the trajectory and obstacle tracks, and updates the
+            clearances. */
+        void record(const Flight &flight, RunResult &result) const;
+        /** \brief Counts the contacts the UAV starts in. */
+        void countStartContacts(Flight &flight, RunResult &result) const;
+        /** \brief One control period: sense, ask the controller, clamp its command, check the swept motion for
+            contact and fly it. Returns whether the UAV is in contact after it. */
+        bool flyStep(dwa::LocalPlanner &planner, SensorModel &sensor, long step, Flight &flight,
+                     RunResult &result) const;
+        /** \brief The run's outcome and figures once it has ended. */
+        void summarize(const Flight &flight, const Eigen::Vector2d &start, const std::vector<Eigen::Vector2d> &keyPoints,
+                       RunResult &result) const;
+
         const SimScenario &scenario_;
         const World &world_;
         SweptCollision swept_;
