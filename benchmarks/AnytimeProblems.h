@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "GridScenario.h"
 #include "VoxelProblems.h"
 #include "bgonav/harness/OmplPathAdapter.h"
 #include "bgonav/harness/PlanRunner.h"
@@ -145,14 +146,7 @@ namespace anytime
     {
         const std::string dir = std::string(BGONAV_SHARED_DATA_DIR) + "/movingai/";
         const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(dir + mapFile, 1.0);
-        bgonav::Scenario scenario;
-        scenario.file = "movingai/" + mapFile;
-        scenario.dimension = 2;
-        scenario.bounds = grid.bounds();
-        scenario.boxes = bgonav::mergeOccupiedCells(grid);
-        scenario.uavRadius = 0.;
-        scenario.inflation = 0.;
-        scenario.grid = grid;
+        const bgonav::Scenario scenario = bgonav::benchmark::gridScenario(grid, "movingai/" + mapFile);
         auto world = worldOf(scenario);
         std::vector<Problem> problems;
         for (const ScenLine &s : largestBucket(dir + scenFile, count, skip))

@@ -44,6 +44,7 @@
 #include "BenchmarkProvenance.h"
 #include "BenchmarkStats.h"
 #include "GridPathAudit.h"
+#include "GridScenario.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/harness/OmplPathAdapter.h"
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
@@ -312,20 +313,6 @@ namespace
         return -1;
     }
 
-    /** The scenario the planners see on a Moving AI map: its blocked cells merged into boxes, radius 0. */
-    bgonav::Scenario mapScenario(const MapSet &set, const bgonav::OccupancyGrid &grid)
-    {
-        bgonav::Scenario scenario;
-        scenario.file = set.mapFile;
-        scenario.dimension = 2;
-        scenario.bounds = grid.bounds();
-        scenario.boxes = bgonav::mergeOccupiedCells(grid);
-        scenario.uavRadius = 0.0;
-        scenario.inflation = 0.0;
-        scenario.grid = grid;
-        return scenario;
-    }
-
     /** Adds a map's row to the pooled row of the same name (a new one the first time). */
     void pool(std::vector<std::string> &rowNames, std::vector<Tally> &pooled, const std::string &name,
               const Tally &tally)
@@ -378,7 +365,7 @@ int main(int argc, char **argv)
         if (!mapFilter.empty() && std::find(mapFilter.begin(), mapFilter.end(), set.label) == mapFilter.end())
             continue;
         const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(dataDir + set.mapFile, 1.0);
-        const bgonav::Scenario scenario = mapScenario(set, grid);
+        const bgonav::Scenario scenario = bgonav::benchmark::gridScenario(grid, set.mapFile);
         auto world = std::make_shared<const bgonav::World>(scenario.makeWorld());
         const std::vector<Problem> problems = spread(readScenario(dataDir + set.scenFile), problemsPerMap);
         const std::string size = std::to_string(grid.width) + "x" + std::to_string(grid.height);
