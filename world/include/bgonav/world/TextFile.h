@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include "bgonav/world/Errors.h"
+#include "bgonav/world/Geometry.h"
 #include "bgonav/world/InputLimits.h"
 
 namespace bgonav::detail
@@ -89,5 +90,17 @@ namespace bgonav::detail
         if (!(metres <= kMaxCoordinate))
             throw InputError(file, field, what + " = " + formatNumber(metres) + " m, more than " +
                                               formatNumber(kMaxCoordinate) + " m");
+    }
+
+    /** \brief A box as a scenario file writes it, [xmin, ymin, xmax, ymax] (with z in 3D), for messages. */
+    inline std::string formatBox(const Box &b, int dimension)
+    {
+        std::string s = "[" + formatNumber(b.min.x()) + ", " + formatNumber(b.min.y());
+        if (dimension == 3)
+            s += ", " + formatNumber(b.min.z());
+        s += ", " + formatNumber(b.max.x()) + ", " + formatNumber(b.max.y());
+        if (dimension == 3)
+            s += ", " + formatNumber(b.max.z());
+        return s + "]";
     }
 }  // namespace bgonav::detail
