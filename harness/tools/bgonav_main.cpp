@@ -47,6 +47,7 @@ int main(int argc, char **argv)
     bgonav::addBenchCommand(app);
     bgonav::addReproduceCommand(app);
     bgonav::addGenerateCommand(app);
+    bgonav::addOracleCommand(app);
 
     try
     {

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "CliTestSupport.h"
 
@@ -51,4 +52,35 @@ TEST(GenerateCommand, BadArgumentsFailWithAClearMessage)
     const ToolRun blocked = runTool(dir, "generate t4-like --out taken/sub");
     EXPECT_EQ(blocked.exitCode, 1);
     EXPECT_NE(blocked.err.find("--out"), std::string::npos) << blocked.err;
+}
+
+TEST(GenerateCommand, LabelsWriteOneVerdictPerLayoutAndSeedAndOracleLabelsOneFile)
+{
+    ScratchDir dir;
+    const ToolRun run = runTool(dir, "generate t4-like --count 2 --seed 4 --out four --label --label-seeds 2 --jobs 2");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_NE(run.out.find("of 4 layout-seeds solvable"), std::string::npos) << run.out;
+    const nlohmann::json labels = nlohmann::json::parse(readText(dir.path() / "four" / "labels.json"));
+    ASSERT_EQ(labels["layouts"].size(), 2u);
+    EXPECT_EQ(labels["layouts"][1]["file"], "t4-like_0001.yaml");
+    for (const auto &layout : labels["layouts"])
+    {
+        ASSERT_EQ(layout["runs"].size(), 2u);
+        for (const auto &r : layout["runs"])
+            EXPECT_TRUE(r["label"] == "solvable" || r["label"] == "no_witness_found") << r.dump();
+    }
+    // The same verdict, one file at a time.
+    const ToolRun oracle = runTool(dir, "oracle four/t4-like_0001.yaml --seed 2 --runs 1 --json w.json");
+    ASSERT_EQ(oracle.exitCode, 0) << oracle.err;
+    EXPECT_NE(oracle.out.find("seed 2: " + labels["layouts"][1]["runs"][1]["label"].get<std::string>()),
+              std::string::npos) << oracle.out;
+    const nlohmann::json witness = nlohmann::json::parse(readText(dir.path() / "w.json"));
+    EXPECT_EQ(witness["runs"][0]["label"], labels["layouts"][1]["runs"][1]["label"]);
+
+    const ToolRun badSeed = runTool(dir, "oracle four/t4-like_0001.yaml --seed 0");
+    EXPECT_EQ(badSeed.exitCode, 1);
+    EXPECT_NE(badSeed.err.find("--seed"), std::string::npos) << badSeed.err;
+    const ToolRun badJobs = runTool(dir, "generate t4-like --count 1 --out x --label --jobs 0");
+    EXPECT_EQ(badJobs.exitCode, 1);
+    EXPECT_NE(badJobs.err.find("--jobs"), std::string::npos) << badJobs.err;
 }

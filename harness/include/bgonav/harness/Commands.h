@@ -36,4 +36,8 @@ namespace bgonav
     /** \brief `bgonav generate FAMILY --count N --seed S --out DIR`: scenario files of a generated family
         (harness/src/GenerateCommand.cpp). */
     void addGenerateCommand(CLI::App &app);
+
+    /** \brief `bgonav oracle SCENARIO --seed S --runs N`: the feasibility oracle on one scenario
+        (harness/src/OracleCommand.cpp). */
+    void addOracleCommand(CLI::App &app);
 }  // namespace bgonav
