@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <mutex>
 
 #include "bgonav/dwa/KeyPoints.h"
 #include "bgonav/dwa/LocalPlanner.h"
@@ -13,6 +14,18 @@
 
 namespace bgonav::harness
 {
+    namespace
+    {
+        // OMPL seeds every new RNG from one process-wide generator (reseedOmpl resets it): the global planner's
+        // construction and each run's planning hold this lock, so that SimRunners on several threads each draw
+        // exactly the random numbers of their own seed.
+        std::mutex &omplSeedLock()
+        {
+            static std::mutex lock;
+            return lock;
+        }
+    }  // namespace
+
     SimRunner::SimRunner(SimScenario scenario, SimRequest request)
       : scenario_(std::move(scenario)), request_(std::move(request))
     {
@@ -34,6 +47,7 @@ namespace bgonav::harness
                                                         config_.radius + 2.0 * config_.collision_margin);
         if (request_.global != "none")
         {
+            const std::lock_guard<std::mutex> seedLock(omplSeedLock());
             planner_ = std::make_unique<PlanRunner>(scenario_.scenario, world_);
             const PlannerSettings settings = readPlannerSettings(scenario_.scenario.file);
             plannerDefaults_ = settings.params;
@@ -56,8 +70,10 @@ namespace bgonav::harness
             plan.defaults = plannerDefaults_;
             plan.defaultsSource = scenario_.scenario.file;
             plan.timeLimit = request_.globalTimeLimit;
+            std::unique_lock<std::mutex> seedLock(omplSeedLock());
             const auto begin = std::chrono::steady_clock::now();
             const PlanResult result = planner_->run(plan, std::uint32_t(std::max<std::uint64_t>(seed, 1)));
+            seedLock.unlock();
             globalTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             if (!result.solved)
             {
