@@ -277,6 +277,7 @@ namespace
                   "freezing defects (longest wait s) | no global path | flight time s | path m | turning deg | "
                   "step median ms | step max ms |\n"
                << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+            std::string notes;  // after the table, which a line of text would cut
             for (std::size_t c = 0; c < controllers; ++c)
             {
                 Row row;
@@ -296,10 +297,11 @@ namespace
                    << fmt("%.0f", mean(row.turn)) << " | " << fmt("%.3f", medianOf(row.stepMedian)) << " | "
                    << fmt("%.1f", row.stepMax) << " |\n";
                 if (row.simOnly + row.ownOnly > 0)
-                    md << "\n(" << o.controllers[c] << ": " << row.simOnly << " runs with a simulator contact the "
-                       << "own check did not see, " << row.ownOnly << " with an own contact the simulator did not count)\n";
+                    notes += o.controllers[c] + ": " + std::to_string(row.simOnly) + " runs with a simulator contact "
+                             "the own check did not see, " + std::to_string(row.ownOnly) +
+                             " with an own contact the simulator did not count.\n";
             }
-            md << "\n";
+            md << "\n" << notes << (notes.empty() ? "" : "\n");
         }
         return md.str();
     }
