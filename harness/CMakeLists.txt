@@ -2,7 +2,7 @@
 # and target (a layer links only the ones before it):
 #   sim/          bgonav::sim          the closed-loop simulation: stepping, moving obstacles, sensor and camera,
 #                                      swept collisions, metrics, the scenario's `sim` sections
-#   scenarios/    bgonav::scenarios    generated scenario families (`bgonav generate`) for controller benchmarks
+#   scenarios/    bgonav::scenarios    generated scenario families and their feasibility oracle (`generate`, `oracle`)
 #   runners/      bgonav::runners      planning runs, simulation runs and benchmark experiments on a scenario
 #   output/       bgonav::output       what the tool and the experiments write: JSON results, SVG pictures,
 #                                      the build's `git describe`
