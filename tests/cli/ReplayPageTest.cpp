@@ -57,6 +57,6 @@ namespace
                                           "' --quiet --html no/such/dir/run.html");
         EXPECT_EQ(run.exitCode, 1);
         EXPECT_NE(run.err.find("no/such/dir/run.html"), std::string::npos) << run.err;
-        EXPECT_NE(run.err.find("HTML page"), std::string::npos) << run.err;
+        EXPECT_NE(run.err.find("--html"), std::string::npos) << run.err;
     }
 }  // namespace

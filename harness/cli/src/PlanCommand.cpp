@@ -118,7 +118,7 @@ namespace
             throw bgonav::InputError("", "--svg-run", "must name one of the runs, 0 to " +
                                                           std::to_string(options.runs - 1));
 
-        bgonav::checkOutputs(scenario.inputFiles(), {{options.jsonFile, "--json"}, {options.svgFile, "--svg"}});
+        bgonav::checkOutputs(scenario.inputFiles(), {{options.jsonFile, "--json"}, {options.svgFile, "--svg"}, {options.htmlFile, "--html"}});
 
         const bgonav::PlanRunner runner(scenario);
         std::vector<bgonav::PlanResult> results;

@@ -200,7 +200,7 @@ namespace
                                                           std::to_string(options.runs - 1));
 
         bgonav::checkOutputs(scenario.scenario.inputFiles(),
-                             {{options.jsonFile, "--json"}, {options.svgFile, "--svg"}});
+                             {{options.jsonFile, "--json"}, {options.svgFile, "--svg"}, {options.htmlFile, "--html"}});
 
         bgonav::harness::SimRunner runner(std::move(scenario), request);
         std::vector<RunResult> results;

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "bgonav/harness/TextOutput.h"
+#include "bgonav/harness/OutputFile.h"
 
 namespace bgonav::harness
 {
@@ -164,5 +164,5 @@ namespace bgonav::harness
         return page;
     }
 
-    void ReplayPage::write(const std::string &file) const { writeTextOutput(file, html(), "HTML page"); }
+    void ReplayPage::write(const std::string &file) const { writeOutputFile(file, html(), "--html (HTML page)"); }
 }  // namespace bgonav::harness

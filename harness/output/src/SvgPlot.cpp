@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "bgonav/harness/TextOutput.h"
+#include "bgonav/harness/OutputFile.h"
 
 namespace bgonav
 {
@@ -315,5 +315,5 @@ namespace bgonav
         return s.str();
     }
 
-    void SvgPlot::write(const std::string &file) const { writeTextOutput(file, svg(), "SVG plot"); }
+    void SvgPlot::write(const std::string &file) const { writeOutputFile(file, svg(), "SVG plot"); }
 }  // namespace bgonav
