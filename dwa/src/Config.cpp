@@ -63,6 +63,7 @@ namespace bgonav::dwa
                 add("spacetime_replan", Kind::Positive, &Config::spacetime_replan);
                 add("spacetime_lookahead", Kind::Positive, &Config::spacetime_lookahead);
                 add("spacetime_goal_hold", Kind::NonNegative, &Config::spacetime_goal_hold);
+                add("spacetime_slack", Kind::NonNegative, &Config::spacetime_slack);
                 add("r1", Kind::Positive, &Config::r1);
                 add("r2", Kind::NonNegative, &Config::r2);
                 add("reach_radius", Kind::Positive, &Config::reach_radius);

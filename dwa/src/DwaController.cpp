@@ -205,11 +205,18 @@ namespace bgonav::dwa
             const auto instants = static_cast<std::size_t>(std::ceil(config_.spacetime_horizon / config_.spacetime_step)) + 1;
             movers_.forecast(movers, config_.spacetime_step, instants, plan_forecasts_);
             plan_ = spacetime_.plan(state.position(), std::max(0.0, state.v), target, plan_forecasts_);
+            // The layer steps in only when the movers cost time: a plan as fast as the one without them leaves
+            // the DWA to follow its key points (its own path is smoother than the grid's).
+            if (plan_.found)
+            {
+                const SpaceTimePlan unhindered = spacetime_.plan(state.position(), std::max(0.0, state.v), target, {});
+                plan_hindered_ = !unhindered.found || plan_.arrival() > unhindered.arrival() + config_.spacetime_slack;
+            }
             plan_time_ = now;
             plan_sub_goal_ = tracker_.index();
             plan_target_ = target;
         }
-        if (!plan_.found)
+        if (!plan_.found || !plan_hindered_)
             return kNoCap;
         const double elapsed = now - plan_time_;
         const double ahead = elapsed + config_.spacetime_lookahead;

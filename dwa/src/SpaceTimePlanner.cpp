@@ -16,7 +16,7 @@ namespace bgonav::dwa
         constexpr double kAtRest = 1e-6;      // m/s: slower counts as standing still
         constexpr int kSpeedLevels = 4;       // speed classes of the duplicate test
         constexpr int kMaxCellsPerSide = 64;  // the automatic cell grows rather than the grid
-        constexpr std::size_t kMaxExpansions = 40000;
+        constexpr std::size_t kMaxExpansions = 10000;
 
         /** One search state: in `cell` within its safe interval `interval` from `time` on, at `speed`. */
         struct Node

@@ -163,8 +163,11 @@ namespace bgonav::dwa
         double spacetime_step{0.2};        ///< s between two forecast instants of the search
         double spacetime_margin{0.3};      ///< m a cell's disc keeps from a forecast box (beyond half a cell)
         double spacetime_replan{1.0};      ///< s between two searches (also on a new sub-goal)
-        double spacetime_lookahead{2.0};   ///< s along the timed plan to the DWA's sub-goal
+        double spacetime_lookahead{3.0};   ///< s along the timed plan to the DWA's sub-goal
         double spacetime_goal_hold{2.0};   ///< s the target's cell must stay safe after the arrival
+        /** \brief s: the layer steers only when its plan arrives more than this later than the same search
+            without movers; otherwise the movers cost no time and the DWA follows its key points. */
+        double spacetime_slack{0.5};
 
         // Sub-goals
         double reach_radius{1.0};    ///< m, switch to the next key point within this distance

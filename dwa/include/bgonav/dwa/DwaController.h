@@ -109,6 +109,7 @@ namespace bgonav::dwa
         // The space-time layer (Config::spacetime_layer): its planner, last plan and when it was made.
         SpaceTimePlanner spacetime_;
         SpaceTimePlan plan_;
+        bool plan_hindered_{false};  ///< the plan arrives later than it would without movers
         std::vector<MoverForecast> plan_forecasts_;
         std::size_t steps_taken_{0};  ///< control steps since reset(): the controller's clock is steps x dt
         double plan_time_{-1.0};      ///< controller time of the last search (< 0: none yet)
