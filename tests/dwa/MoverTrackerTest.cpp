@@ -174,9 +174,19 @@ TEST(TrajectoryGenerator, RefusesToComeToRestWhereAMoverWillPass)
     m.halfSize = {0.3, 0.3};
     m.velocity = {0.0, -0.2};
     Trajectory t;
-    // Stopping at x ~ 2 (on the mover's line) is refused; stopping well short of it is fine.
-    EXPECT_FALSE(gen.generate(UavState{1.2, 0, 0, 0.4, 0}, 0.4, 0.0, {m}, t));
-    EXPECT_TRUE(gen.generate(UavState{0.0, 0, 0, 0.0, 0}, 0.0, 0.0, {m}, t));
+    // Within the dwell: coming to rest on the line of a mover that arrives there while the UAV stands is refused.
+    PerceivedObstacle near = m;
+    near.centre = {2.0, 2.5};
+    EXPECT_FALSE(gen.generate(UavState{1.2, 0, 0, 0.4, 0}, 0.4, 0.0, {near}, t));
+    EXPECT_TRUE(gen.generate(UavState{0.0, 0, 0, 0.0, 0}, 0.0, 0.0, {near}, t));
+    // A mover that needs far longer than the dwell to get there leaves the place to wait in.
+    EXPECT_TRUE(gen.generate(UavState{1.2, 0, 0, 0.4, 0}, 0.4, 0.0, {m}, t));
+    // stop_dwell 0: clear of everywhere the mover may ever be. Stopping at x ~ 2 (on the mover's line) is
+    // refused; stopping well short of it is fine.
+    c.stop_dwell = 0.0;
+    TrajectoryGenerator forever(c, free);
+    EXPECT_FALSE(forever.generate(UavState{1.2, 0, 0, 0.4, 0}, 0.4, 0.0, {m}, t));
+    EXPECT_TRUE(forever.generate(UavState{0.0, 0, 0, 0.0, 0}, 0.0, 0.0, {m}, t));
     c.safe_stop_movers = false;
     TrajectoryGenerator blind(c, free);
     EXPECT_TRUE(blind.generate(UavState{1.2, 0, 0, 0.4, 0}, 0.4, 0.0, {m}, t));
