@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <functional>
-#include <initializer_list>
 #include <map>
 #include <sstream>
 
@@ -131,27 +130,68 @@ namespace bgonav::dwa
             }
         }
 
-        /** \brief Sets `target` from `value` when `name` is `field` (returns false otherwise); a value that
-            names none of the choices is an InputError listing them ("expected a, b or c"). */
-        template <class Enum>
-        bool setChoice(const std::string &name, const std::string &value, const char *field, Enum &target,
-                       std::initializer_list<std::pair<const char *, Enum>> choices)
+        /** One word a choice field accepts, and what it sets. */
+        struct Choice
         {
-            if (name != field)
-                return false;
-            std::string expected;
-            std::size_t index = 0;
-            for (const auto &[text, choice] : choices)
+            const char *text;
+            std::function<void(Config &)> set;
+        };
+
+        /** The fields set by a word (window, normalization, ...), in the order parameterNames() lists them. */
+        const std::vector<std::pair<std::string, std::vector<Choice>>> &choiceFields()
+        {
+            using Table = std::vector<std::pair<std::string, std::vector<Choice>>>;
+            static const Table table = [] {
+                Table t;
+                auto add = [&t](const char *name, auto member, auto options) {
+                    std::vector<Choice> list;
+                    for (const auto &[text, value] : options)
+                        list.push_back({text, [member, value = value](Config &c) { c.*member = value; }});
+                    t.emplace_back(name, std::move(list));
+                };
+                using W = std::pair<const char *, WindowKind>;
+                using N = std::pair<const char *, Normalization>;
+                using A = std::pair<const char *, AngularReference>;
+                using P = std::pair<const char *, MoverPrediction>;
+                using M = std::pair<const char *, Method>;
+                add("window", &Config::window, std::vector<W>{{"period", WindowKind::Period}, {"horizon", WindowKind::Horizon}});
+                add("normalization", &Config::normalization,
+                    std::vector<N>{{"minmax", Normalization::MinMax}, {"sum", Normalization::Sum}});
+                add("angular_change_reference", &Config::angular_change_reference,
+                    std::vector<A>{{"start", AngularReference::Start},
+                                   {"path", AngularReference::Path},
+                                   {"line_of_sight", AngularReference::LineOfSight}});
+                add("mover_prediction", &Config::mover_prediction,
+                    std::vector<P>{{"constant_velocity", MoverPrediction::ConstantVelocity},
+                                   {"reversible", MoverPrediction::Reversible},
+                                   {"track", MoverPrediction::Track}});
+                add("method", &Config::method, std::vector<M>{{"dwa", Method::Dwa}, {"apf", Method::Apf}});
+                return t;
+            }();
+            return table;
+        }
+
+        /** \brief Sets a choice field from its word (returns false when `name` is no choice field); a word that
+            names none of the choices is an InputError listing them ("expected a, b or c"). */
+        bool setChoice(Config &config, const std::string &name, const std::string &value)
+        {
+            for (const auto &[field, options] : choiceFields())
             {
-                if (value == text)
+                if (field != name)
+                    continue;
+                std::string expected;
+                for (std::size_t i = 0; i < options.size(); ++i)
                 {
-                    target = choice;
-                    return true;
+                    if (value == options[i].text)
+                    {
+                        options[i].set(config);
+                        return true;
+                    }
+                    expected += (i == 0 ? "" : i + 1 == options.size() ? " or " : ", ") + std::string(options[i].text);
                 }
-                expected += (index == 0 ? "" : index + 1 == choices.size() ? " or " : ", ") + std::string(text);
-                ++index;
+                throw InputError("", name, "expected " + expected + ", got '" + value + "'");
             }
-            throw InputError("", name, "expected " + expected + ", got '" + value + "'");
+            return false;
         }
     }  // namespace
 
@@ -227,19 +267,7 @@ namespace bgonav::dwa
 
     void setParameter(Config &config, const std::string &name, const std::string &value)
     {
-        if (setChoice(name, value, "window", config.window,
-                      {{"period", WindowKind::Period}, {"horizon", WindowKind::Horizon}}) ||
-            setChoice(name, value, "normalization", config.normalization,
-                      {{"minmax", Normalization::MinMax}, {"sum", Normalization::Sum}}) ||
-            setChoice(name, value, "angular_change_reference", config.angular_change_reference,
-                      {{"start", AngularReference::Start},
-                       {"path", AngularReference::Path},
-                       {"line_of_sight", AngularReference::LineOfSight}}) ||
-            setChoice(name, value, "mover_prediction", config.mover_prediction,
-                      {{"constant_velocity", MoverPrediction::ConstantVelocity},
-                       {"reversible", MoverPrediction::Reversible},
-                       {"track", MoverPrediction::Track}}) ||
-            setChoice(name, value, "method", config.method, {{"dwa", Method::Dwa}, {"apf", Method::Apf}}))
+        if (setChoice(config, name, value))
             return;
         if (value == "true" || value == "false")
         {
@@ -268,8 +296,10 @@ namespace bgonav::dwa
 
     std::vector<std::string> parameterNames()
     {
-        std::vector<std::string> names{"window", "normalization", "angular_change_reference", "mover_prediction", "method",
-                                       "v_samples", "w_samples"};
+        std::vector<std::string> names;
+        for (const auto &[name, options] : choiceFields())
+            names.push_back(name);
+        names.insert(names.end(), {"v_samples", "w_samples"});
         for (const auto &[name, member] : flags())
             names.push_back(name);
         for (const auto &[name, field] : fields())

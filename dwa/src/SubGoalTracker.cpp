@@ -16,8 +16,7 @@ namespace bgonav::dwa
             return;
         // Within reach of a later key point: the UAV is already that far along the route, and the key points
         // before it are behind it. It can get there without taking them when it went round an obstacle on the
-        // other side, farther than pass_radius from its key point (measured: T5 seed 94 then turned back from
-        // 5 m before the goal toward a key point 40 m behind it and timed out).
+        // other side, farther than pass_radius from its key point; turning back for it would undo the way made.
         for (std::size_t later = key_points_.size(); later-- > index_ + 1;)
             if ((key_points_[later] - position).norm() <= reach_radius_)
             {
@@ -25,8 +24,7 @@ namespace bgonav::dwa
                 break;
             }
         // Beside the next leg rather than the current one, and past the current key point along it: the UAV
-        // went round that key point (T5 seed 94 passed a pillar on the far side, 12 m from the key point, and
-        // turned back for it from 40 m on).
+        // went round that key point (on the far side of an obstacle) and must not turn back for it.
         while (index_ > 0 && !atLast())
         {
             const Eigen::Vector2d &k = key_points_[index_];

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -254,4 +255,34 @@ TEST(Config, AMisspeltParameterNamesTheClosestOneAndASwitchSaysWhatItTakes)
     }
     EXPECT_EQ(c.normalization, makePreset("ea-dwa").normalization);
     EXPECT_EQ(c.method, Method::Dwa);
+}
+
+TEST(Config, SpaceTimeLayerIsOnInEaDwaOnlyAndItsKeysAreValidated)
+{
+    EXPECT_TRUE(makePreset("ea-dwa").spacetime_layer);
+    EXPECT_FALSE(makePreset("dwa").spacetime_layer);
+    EXPECT_FALSE(makePreset("apf").spacetime_layer);
+    Config c = makePreset("ea-dwa");
+    applyParameters(c, {{"spacetime_layer", "false"}, {"stop_dwell", "4"}, {"spacetime_replan", "0.5"}});
+    EXPECT_FALSE(c.spacetime_layer);
+    EXPECT_DOUBLE_EQ(c.stop_dwell, 4.0);
+    EXPECT_DOUBLE_EQ(c.spacetime_replan, 0.5);
+    EXPECT_THROW(setParameter(c, "stop_dwell", -1.0), bgonav::InputError);
+    EXPECT_THROW(setParameter(c, "spacetime_step", 0.0), bgonav::InputError);
+    EXPECT_THROW(setParameter(c, "spacetime_layer", "maybe"), bgonav::InputError);
+    try
+    {
+        applyParameters(c, {{"spacetime_horizon", "1"}, {"spacetime_step", "2"}}, "x.yaml");
+        FAIL() << "a forecast step longer than its horizon was accepted";
+    }
+    catch (const bgonav::InputError &e)
+    {
+        EXPECT_EQ(e.field(), "spacetime_step");
+        EXPECT_NE(std::string(e.what()).find("x.yaml"), std::string::npos);
+    }
+    const std::vector<std::string> names = parameterNames();
+    for (const char *key : {"stop_dwell", "spacetime_layer", "spacetime_cell", "spacetime_pad", "spacetime_horizon",
+                            "spacetime_step", "spacetime_margin", "spacetime_replan", "spacetime_lookahead",
+                            "spacetime_goal_hold", "spacetime_slack"})
+        EXPECT_NE(std::find(names.begin(), names.end(), key), names.end()) << key;
 }

@@ -22,7 +22,7 @@ namespace bgonav::dwa
     };
 
     /** \brief What the angular-change term Ang measures the end heading against.
-        Start: the rollout's start heading (NOTES 3 literally: penalises any turn within the horizon).
+        Start: the rollout's start heading (docs/thesis.md, decision 3 literally: penalises any turn within the horizon).
         Path: the bearing of the current global-path leg (previous key point -> sub-goal).
         LineOfSight: the bearing from the UAV's current position to the sub-goal.
         With the thesis weights (a4 = 0.15 > a1 = 0.05) Start outweighs Heading for every turn, so the UAV
@@ -120,8 +120,8 @@ namespace bgonav::dwa
         /** \brief Growth of a mover's predicted footprint, as a fraction of its distance travelled: at
             rollout time t the box is inflated by this * |v| * t, since a constant-velocity prediction is
             wrong as soon as the mover turns or reverses. 0 (default, both presets) trusts the prediction:
-            measured on 20 seeds, 0.6 cut T4 EA-DWA collisions 8 -> 3 but raised T6's 8 -> 10 (large fast
-            movers then block the corridors), so it stays an option. */
+            inflating it helps against small slow movers but lets large fast ones block whole corridors, so
+            it stays an option (docs/design.md). */
         double mover_uncertainty{0.0};
         MoverPrediction mover_prediction{MoverPrediction::Track};
         /** \brief With safe_stop, also require the braking continuation to stay clear of the movers' forecast

@@ -25,7 +25,7 @@ namespace bgonav::dwa
     /** \brief A scoring term in the style of Nav2 DWB: a name, a scale (the thesis weight) and a raw
         score per candidate. Unlike DWB, a raw score is a goodness measure (higher is better); the
         controller normalises each critic's scores over the admissible candidates to [0, 1] and
-        maximises the weighted sum (NOTES 3). Scoring is side-effect free. */
+        maximises the weighted sum (docs/thesis.md, decision 3). Scoring is side-effect free. */
     class TrajectoryCritic
     {
     public:
@@ -90,7 +90,7 @@ namespace bgonav::dwa
     };
 
     /** \brief Ang = (pi - |theta_end - theta_ref|) / pi. Reference Start: theta_ref is the rollout's start
-        heading and the accumulated turn is clamped at pi (NOTES 3). Reference Path / LineOfSight: theta_ref
+        heading and the accumulated turn is clamped at pi (docs/thesis.md, decision 3). Reference Path / LineOfSight: theta_ref
         is the context's pathHeading / lineOfSightHeading and the difference is wrapped. */
     class AngularChangeCritic : public TrajectoryCritic
     {

@@ -22,7 +22,7 @@ namespace bgonav::dwa
     /** \brief The dual danger ranges (thesis 4.3.2), applied outside the critics like Nav2's collision
         monitor. d is the surface-to-surface distance from the UAV disc to a mover box at the current time.
         d > r1: Safe; r2 < d <= r1: Controllable (the window's v is capped at half the maximum speed, or at
-        the window's lowest v when that is not reachable: NOTES 5's "halve the current speed", applied at every
+        the window's lowest v when that is not reachable: the "halve the current speed" of docs/thesis.md, decision 5, applied at every
         step, compounds to a stop, and a UAV that enters the zone at rest could never start again); d <= r2: Extreme (the window's v collapses to 0
         target, the command brakes at brake_decel). Disabled (always Safe) when danger_ranges is false. */
     class DangerGovernor

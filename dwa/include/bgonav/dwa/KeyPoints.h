@@ -27,7 +27,7 @@ namespace bgonav::dwa
     bool segmentKeepsClearance(const Eigen::Vector2d &a, const Eigen::Vector2d &b, const ClearanceSource &statics,
                                double threshold, double step);
 
-    /** \brief Key points of a global path (thesis 4.4, NOTES 11): duplicates and nodes where the path
+    /** \brief Key points of a global path (thesis 4.4, docs/thesis.md, decision 11): duplicates and nodes where the path
         turns by less than angleTolerance are dropped; then, from the last kept key point P_i, the next
         node P_{i+1} is dropped while the segment P_i -> P_{i+2} keeps clearance above safetyThreshold,
         otherwise P_{i+1} is kept as a key point. The first and last nodes are always kept.

@@ -10,7 +10,7 @@
 namespace bgonav::dwa
 {
     /** \brief Rolls a target velocity out over the horizon with the unicycle model and checks it for
-        collision (NOTES 1). Per sub-step h: the simulated velocity is ramped toward the target by at most
+        collision (docs/thesis.md, decision 1). Per sub-step h: the simulated velocity is ramped toward the target by at most
         max_accel*h (max_yaw_accel*h), as Nav2's StandardTrajectoryGenerator does, then
         x += v cos(theta) h, y += v sin(theta) h, theta += w h. Every pose after the start is checked
         against the static obstacles (ClearanceSource::distance - radius <= collision_margin) and every mover
