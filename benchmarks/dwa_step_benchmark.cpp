@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bgonav/dwa/DwaController.h"
+#include "bgonav/dwa/SpaceTimePlanner.h"
 #include "bgonav/world/DistanceField2D.h"
 #include "bgonav/world/World.h"
 
@@ -88,6 +89,43 @@ namespace
         return Row{label, times[times.size() / 2], times[static_cast<std::size_t>(0.95 * (times.size() - 1))],
                    sum / times.size(), cpu[cpu.size() / 2], candidates / steps, admissible / steps};
     }
+    /** One search of the space-time layer (SpaceTimePlanner::plan, forecast included) from random free states
+        to a target `reach` metres away, among the two movers with their tracks known; median and max ms. */
+    void replanRow(const std::string &label, const Config &config, const ClearanceSource &source, const World &world,
+                   double reach, int plans)
+    {
+        SpaceTimePlanner planner(config, source);
+        MoverTracker tracker(config);
+        std::mt19937_64 rng(7);
+        std::uniform_real_distribution<double> ux(1.0, 99.0), ua(-M_PI, M_PI), uv(0.0, config.max_speed);
+        const std::vector<PerceivedObstacle> movers{{{27.5, 17.5}, {2.5, 2.5}, {0.0, 2.0}, 0},
+                                                    {{62.5, 72.5}, {2.5, 2.5}, {2.0, 0.0}, 1}};
+        const auto instants = static_cast<std::size_t>(std::ceil(config.spacetime_horizon / config.spacetime_step)) + 1;
+        std::vector<double> times;
+        std::size_t found = 0, expansions = 0;
+        std::vector<MoverForecast> forecasts;
+        for (int i = 0; i < plans; ++i)
+        {
+            Eigen::Vector2d start, target;
+            do
+            {
+                start = {ux(rng), ux(rng)};
+                const double a = ua(rng);
+                target = start + reach * Eigen::Vector2d(std::cos(a), std::sin(a));
+            } while (!world.isFree(Eigen::Vector3d(start.x(), start.y(), 0.0), config.radius + 0.5) ||
+                     !world.isFree(Eigen::Vector3d(target.x(), target.y(), 0.0), config.radius + 0.5));
+            const auto t0 = std::chrono::steady_clock::now();
+            tracker.forecast(movers, config.spacetime_step, instants, forecasts);
+            const SpaceTimePlan plan = planner.plan(start, uv(rng), target, forecasts);
+            const auto t1 = std::chrono::steady_clock::now();
+            times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+            found += plan.found ? 1 : 0;
+            expansions += plan.expansions;
+        }
+        std::sort(times.begin(), times.end());
+        std::printf("%-44s %10.4f %10.4f %10zu/%d %12.0f\n", label.c_str(), times[times.size() / 2], times.back(), found,
+                    plans, static_cast<double>(expansions) / plans);
+    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -114,6 +152,8 @@ int main(int argc, char **argv)
     // off so every row samples full windows (the candidates column shows the count actually evaluated).
     for (Config *c : {&eaT5, &dwaT5, &eaT4})
         setParameter(*c, "goal_approach", 0.0);
+    Config eaT4NoLayer = eaT4;
+    setParameter(eaT4NoLayer, "spacetime_layer", 0.0);
     Config ea1600 = eaT5;
     setParameter(ea1600, "v_samples", 40.0);
     setParameter(ea1600, "w_samples", 41.0);
@@ -126,6 +166,7 @@ int main(int argc, char **argv)
     const std::vector<Row> rows{
         run("ea-dwa T5 20x21, DistanceField2D 0.25 m", eaT5, field, world, steps),
         run("ea-dwa T4 20x21, DistanceField2D 0.25 m", eaT4, field, world, steps),
+        run("ea-dwa T4 20x21, space-time layer off", eaT4NoLayer, field, world, steps),
         run("dwa    T5 20x21, DistanceField2D 0.25 m", dwaT5, field, world, steps),
         run("ea-dwa T5 40x41, DistanceField2D 0.25 m", ea1600, field, world, steps),
         run("ea-dwa T5 20x21, World (FCL exact)", eaT5, world, world, std::max(10, steps / 10)),
@@ -133,5 +174,11 @@ int main(int argc, char **argv)
     for (const Row &r : rows)
         std::printf("%-44s %10.4f %10.4f %10.4f %12.4f %11.1f %11.1f\n", r.label.c_str(), r.median, r.p95, r.mean,
                     r.cpuMedian, r.candidates, r.admissible);
+    std::printf("\nOne re-plan of the space-time layer (forecast + search), random starts and targets\n");
+    std::printf("%-44s %10s %10s %12s %12s\n", "configuration", "median ms", "max ms", "found", "expansions");
+    const int plans = std::max(20, steps / 10);
+    replanRow("T5 limits, target 10 m away", eaT5, field, world, 10.0, plans);
+    replanRow("T5 limits, target 30 m away", eaT5, field, world, 30.0, plans);
+    replanRow("T4 limits, target 10 m away", eaT4, field, world, 10.0, plans);
     return 0;
 }
