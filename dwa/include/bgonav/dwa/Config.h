@@ -22,7 +22,7 @@ namespace bgonav::dwa
     };
 
     /** \brief What the angular-change term Ang measures the end heading against.
-        Start: the rollout's start heading (docs/thesis.md 3 literally: penalises any turn within the horizon).
+        Start: the rollout's start heading (docs/thesis.md, decision 3 literally: penalises any turn within the horizon).
         Path: the bearing of the current global-path leg (previous key point -> sub-goal).
         LineOfSight: the bearing from the UAV's current position to the sub-goal.
         With the thesis weights (a4 = 0.15 > a1 = 0.05) Start outweighs Heading for every turn, so the UAV
@@ -120,8 +120,8 @@ namespace bgonav::dwa
         /** \brief Growth of a mover's predicted footprint, as a fraction of its distance travelled: at
             rollout time t the box is inflated by this * |v| * t, since a constant-velocity prediction is
             wrong as soon as the mover turns or reverses. 0 (default, both presets) trusts the prediction:
-            measured on 20 seeds, 0.6 cut T4 EA-DWA collisions 8 -> 3 but raised T6's 8 -> 10 (large fast
-            movers then block the corridors), so it stays an option. */
+            inflating it helps against small slow movers but lets large fast ones block whole corridors, so
+            it stays an option (docs/design.md). */
         double mover_uncertainty{0.0};
         MoverPrediction mover_prediction{MoverPrediction::Track};
         /** \brief With safe_stop, also require the braking continuation to stay clear of the movers' forecast
@@ -163,8 +163,11 @@ namespace bgonav::dwa
         double spacetime_step{0.2};        ///< s between two forecast instants of the search
         double spacetime_margin{0.3};      ///< m a cell's disc keeps from a forecast box (beyond half a cell)
         double spacetime_replan{1.0};      ///< s between two searches (also on a new sub-goal)
-        double spacetime_lookahead{2.0};   ///< s along the timed plan to the DWA's sub-goal
+        double spacetime_lookahead{3.0};   ///< s along the timed plan to the DWA's sub-goal
         double spacetime_goal_hold{2.0};   ///< s the target's cell must stay safe after the arrival
+        /** \brief s: the layer steers only when its plan arrives more than this later than the same search
+            without movers; otherwise the movers cost no time and the DWA follows its key points. */
+        double spacetime_slack{0.5};
 
         // Sub-goals
         double reach_radius{1.0};    ///< m, switch to the next key point within this distance
