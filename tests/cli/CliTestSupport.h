@@ -5,6 +5,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
 
 #include "support/ToolProcess.h"
 
@@ -16,6 +20,28 @@ namespace cli_test
     using tool_test::sourceFile;
     using tool_test::ToolRun;
     using tool_test::writeText;
+
+    /** The goal (40, 40) sits in a closed room: no planner finds a path, every run ends at its time limit. */
+    inline const char *const kEnclosedGoalScenario = R"(bounds: [0, 0, 50, 50]
+start: [5, 5]
+goal: [40, 40]
+boxes:
+  - [30, 30, 50, 32]
+  - [30, 48, 50, 50]
+  - [30, 30, 32, 50]
+  - [48, 30, 50, 50]
+)";
+
+    /** The tool's error contract: exit code, exactly one line on stderr starting "bgonav: error: ", holding every
+        one of `words`. */
+    inline void expectOneLineError(const ToolRun &run, const std::vector<std::string> &words, int exitCode = 1)
+    {
+        EXPECT_EQ(run.exitCode, exitCode) << run.err;
+        EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+        EXPECT_EQ(run.err.rfind("bgonav: error: ", 0), 0u) << run.err;
+        for (const auto &word : words)
+            EXPECT_NE(run.err.find(word), std::string::npos) << "'" << word << "' missing from: " << run.err;
+    }
 
     struct Rect
     {

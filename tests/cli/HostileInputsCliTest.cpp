@@ -9,6 +9,7 @@
 
 #include "CliTestSupport.h"
 
+using cli_test::expectOneLineError;
 using cli_test::ScratchDir;
 
 namespace
@@ -22,15 +23,6 @@ boxes:
   - [10, 0, 14, 30]
 )";
 
-    const char *kEnclosed = R"(bounds: [0, 0, 50, 50]
-start: [5, 5]
-goal: [40, 40]
-boxes:
-  - [30, 30, 50, 32]
-  - [30, 48, 50, 50]
-  - [30, 30, 32, 50]
-  - [48, 30, 50, 50]
-)";
 
 #if defined(__SANITIZE_ADDRESS__)
     constexpr bool kAddressSanitizer = true;
@@ -52,14 +44,6 @@ boxes:
         return tool_test::runShell(dir, "sh -c \"" + cap + "exec '" + std::string(BGONAV_CLI) + "' " + args + "\"");
     }
 
-    void expectOneLineError(const cli_test::ToolRun &run, const std::vector<std::string> &words)
-    {
-        EXPECT_EQ(run.exitCode, 1) << run.err;
-        EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-        EXPECT_EQ(run.err.rfind("bgonav: error: ", 0), 0u) << run.err;
-        for (const auto &word : words)
-            EXPECT_NE(run.err.find(word), std::string::npos) << "'" << word << "' missing from: " << run.err;
-    }
 }  // namespace
 
 TEST(HostileCli, DevicesAndHugeHeadersEndWithAnErrorInBoundedMemory)
@@ -153,7 +137,7 @@ TEST(HostileCli, OutputsOntoInputsAreRefusedBeforeAnyWork)
 TEST(HostileCli, AFailedPlanLeavesExistingOutputsByteIdentical)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("enclosed.yaml"), kEnclosed);
+    cli_test::writeText(dir.file("enclosed.yaml"), cli_test::kEnclosedGoalScenario);
     const std::string before = "{\"an earlier\": \"report\"}\n";
     cli_test::writeText(dir.file("out.json"), before);
     cli_test::writeText(dir.file("out.svg"), before);

@@ -8,6 +8,8 @@
 
 #include "CliTestSupport.h"
 
+using cli_test::expectOneLineError;
+
 using cli_test::runTool;
 using cli_test::ScratchDir;
 
@@ -32,14 +34,6 @@ boxes:
     }
 
     /** The tool failed with one line on stderr starting "bgonav: error: " that contains every given word. */
-    void expectOneLineError(const cli_test::ToolRun &run, const std::vector<std::string> &words, int exitCode = 1)
-    {
-        EXPECT_EQ(run.exitCode, exitCode) << run.err;
-        EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
-        EXPECT_EQ(run.err.rfind("bgonav: error: ", 0), 0u) << run.err;
-        for (const auto &word : words)
-            EXPECT_NE(run.err.find(word), std::string::npos) << "'" << word << "' missing from: " << run.err;
-    }
 }  // namespace
 
 TEST(PlanErrors, TheValidBaseScenarioPlans)
@@ -121,15 +115,7 @@ TEST(PlanErrors, UnreachableGoalReportsNoPathWithinTheTimeLimitAndWritesNoJson)
 {
     ScratchDir dir;
     // The goal sits in a closed room: four walls around (35, 35).
-    cli_test::writeText(dir.file("enclosed.yaml"), R"(bounds: [0, 0, 50, 50]
-start: [5, 5]
-goal: [40, 40]
-boxes:
-  - [30, 30, 50, 32]
-  - [30, 48, 50, 50]
-  - [30, 30, 32, 50]
-  - [48, 30, 50, 50]
-)");
+    cli_test::writeText(dir.file("enclosed.yaml"), cli_test::kEnclosedGoalScenario);
     for (const std::string planner : {"bgo-rrt-connect", "rrt"})
     {
         SCOPED_TRACE(planner);

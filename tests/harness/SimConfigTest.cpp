@@ -10,14 +10,7 @@ using namespace bgonav::harness;
 
 namespace
 {
-    const std::string kBase = R"(
-bounds: [0, 0, 20, 20]
-start: [1, 1]
-goal: [18, 18]
-boxes: [[8, 8, 9, 9]]
-inflation: 0.1
-uav: {radius: 0.3, max_speed: 1.5, max_yaw_rate: 0.5, max_accel: 0.4, max_yaw_accel: 1.0}
-)";
+    const std::string kBase = kSmallSimScenario;
 
     // The field named by the InputError thrown when loading base + extra ("" if none).
     std::string errorField(const std::string &name, const std::string &extra)

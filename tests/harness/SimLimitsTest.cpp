@@ -14,14 +14,7 @@ using namespace bgonav::harness;
 
 namespace
 {
-    const std::string kBase = R"(
-bounds: [0, 0, 20, 20]
-start: [1, 1]
-goal: [18, 18]
-boxes: [[8, 8, 9, 9]]
-inflation: 0.1
-uav: {radius: 0.3, max_speed: 1.5}
-)";
+    const std::string kBase = kSmallSimScenario;
 
     /** The InputError of loading kBase + extra: its field, and its message in `what`. */
     std::string errorField(const std::string &name, const std::string &extra, std::string *what = nullptr)

@@ -24,6 +24,26 @@ namespace bgonav::detail
                 line.pop_back();
             return line;
         }
+
+        /** \brief Parses the next word of `words` whole into `out` with `parse` (std::stod-like); returns the word,
+            or "" when it is missing, malformed or only partly a number. */
+        template <class T, class Parse>
+        std::string wholeWord(std::istringstream &words, Parse parse, T &out)
+        {
+            std::string value;
+            words >> value;
+            std::size_t used = 0;
+            try
+            {
+                if (!value.empty())
+                    out = parse(value, &used);
+            }
+            catch (const std::exception &)
+            {
+                used = 0;
+            }
+            return !value.empty() && used == value.size() ? value : std::string();
+        }
     }  // namespace
 
     OctoMapHeader readOctoMapHeader(const std::string &file, const std::string &bytes, const InputLimits &limits)
@@ -45,36 +65,20 @@ namespace bgonav::detail
                 words >> header.id;
             else if (key == "size")
             {
-                std::string value;
-                words >> value;
-                std::size_t used = 0;
-                try
-                {
-                    header.size = std::stoull(value, &used);
-                }
-                catch (const std::exception &)
-                {
-                    used = 0;
-                }
-                if (value.empty() || used != value.size() || value[0] == '-')
-                    throw InputError(file, "size", "expected a node count, found '" + value + "'");
+                const std::string value = wholeWord(words, [](const std::string &v, std::size_t *used) {
+                    return v[0] == '-' ? (*used = 0, 0ULL) : std::stoull(v, used);
+                }, header.size);
+                if (value.empty())
+                    throw InputError(file, "size", "expected a node count, found '" + line.substr(4) + "'");
                 haveSize = true;
             }
             else if (key == "res")
             {
-                std::string value;
-                words >> value;
-                std::size_t used = 0;
-                try
-                {
-                    header.resolution = std::stod(value, &used);
-                }
-                catch (const std::exception &)
-                {
-                    used = 0;
-                }
-                if (value.empty() || used != value.size())
-                    throw InputError(file, "res", "expected a resolution in metres, found '" + value + "'");
+                const std::string value = wholeWord(words, [](const std::string &v, std::size_t *used) {
+                    return std::stod(v, used);
+                }, header.resolution);
+                if (value.empty())
+                    throw InputError(file, "res", "expected a resolution in metres, found '" + line.substr(3) + "'");
                 requireCellSize(file, "res", header.resolution);
                 haveRes = true;
             }

@@ -156,30 +156,19 @@ namespace bgonav
 
         double requiredPositive(const std::string &key) const
         {
-            const double v = requiredNumber(key);
-            if (!(v > 0.0))
-                fail(path(key), "must be positive, got " + detail::formatNumber(v));
-            return v;
+            if (!has(key))
+                fail(path(key), "missing (a number is required)");
+            return positive(node_[key], path(key));
         }
 
         double optionalNonNegative(const std::string &key, double fallback) const
         {
-            if (!has(key))
-                return fallback;
-            const double v = number(node_[key], path(key));
-            if (v < 0.0)
-                fail(path(key), "must not be negative, got " + detail::formatNumber(v));
-            return v;
+            return has(key) ? nonNegative(node_[key], path(key)) : fallback;
         }
 
         double optionalPositive(const std::string &key, double fallback) const
         {
-            if (!has(key))
-                return fallback;
-            const double v = number(node_[key], path(key));
-            if (!(v > 0.0))
-                fail(path(key), "must be positive, got " + detail::formatNumber(v));
-            return v;
+            return has(key) ? positive(node_[key], path(key)) : fallback;
         }
 
         double optionalNumberIn(const std::string &key, double fallback, double lo, double hi) const
