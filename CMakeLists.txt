@@ -24,6 +24,17 @@ set(BGONAV_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
 
 set(BGONAV_WARNINGS -Wall -Wextra)
 
+# libFuzzer targets of the parsers (tests/fuzz/targets): every library is then built instrumented for coverage and
+# with AddressSanitizer and UndefinedBehaviorSanitizer, so use a build folder of its own (scripts/test.sh does).
+option(BGONAV_BUILD_FUZZERS "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(BGONAV_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BGONAV_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(BgonavDependencies)
 include(BgonavLibrary)
 

@@ -20,3 +20,8 @@ if(TARGET bgonav_reproduce_tests)
   add_dependencies(bgonav_reproduce_tests bgonav_cli)
   target_compile_definitions(bgonav_reproduce_tests PRIVATE BGONAV_CLI="$<TARGET_FILE:bgonav_cli>")
 endif()
+# Replays the fuzzers' corpora and regression inputs (tests/fuzz); the fuzzers themselves need BGONAV_BUILD_FUZZERS.
+bgonav_add_test_suite(fuzz LIBS bgonav::harness)
+if(BGONAV_BUILD_FUZZERS)
+  add_subdirectory(fuzz/targets)
+endif()
