@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "FuzzInputs.h"
+#include "FuzzSimInputs.h"
 
 namespace
 {
