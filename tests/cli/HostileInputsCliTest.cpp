@@ -98,7 +98,11 @@ TEST(HostileCli, HugePlannerParametersAndMoverSpeedsAreErrors)
     // A UAV this slow would need 1e300 steps under the default time limit: refused when the run starts.
     cli_test::writeText(dir.file("slow.yaml"), "bounds: [0, 0, 40, 40]\nuav: {radius: 0.5, max_speed: 1e-300}\n"
                                                "start: [2, 2]\ngoal: [35, 35]\n");
-    expectOneLineError(runCapped(dir, "sim slow.yaml --global none"), {"slow.yaml: uav.max_speed", "max_steps"});
+    const std::string before = "an earlier report\n";
+    cli_test::writeText(dir.file("out.json"), before);
+    expectOneLineError(runCapped(dir, "sim slow.yaml --global none --json out.json"),
+                       {"slow.yaml: uav.max_speed", "max_steps"});
+    EXPECT_EQ(cli_test::readText(dir.file("out.json")), before);  // the failed sim left it as it was
 }
 
 TEST(HostileCli, OutputsOntoInputsAreRefusedBeforeAnyWork)

@@ -1,0 +1,3 @@
+map: {movingai: /dev/zero}
+start: [1, 1]
+goal: [2, 2]

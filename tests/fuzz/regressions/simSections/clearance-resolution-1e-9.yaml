@@ -1,0 +1,1 @@
+sim: {clearance_resolution: 1e-9}

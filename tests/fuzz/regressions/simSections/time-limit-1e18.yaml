@@ -1,0 +1,1 @@
+sim: {time_limit: 1e18}
