@@ -10,8 +10,9 @@ packages=(
   libfcl-dev libccd-dev liboctomap-dev libeigen3-dev libboost-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  python3 sqlite3
+  python3 sqlite3 git
   python3-matplotlib  # ompl_benchmark_statistics -p (Planner Arena plots; docs/plots.md)
+  clang ccache
 )
 # Only for the browser test of the replay page (tests/browser) and the Slurm / GNU parallel campaign test
 # (tests/cluster); those tests skip without them. `install-deps.sh --no-test-tools` leaves them out.

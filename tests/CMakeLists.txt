@@ -49,3 +49,9 @@ if(TARGET bgonav_cli)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_campaign_test.sh $<TARGET_FILE:bgonav_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cluster.slurm_campaign PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS cluster)
 endif()
+
+# Replays the fuzzers' corpora and regression inputs (tests/fuzz); the fuzzers themselves need BGONAV_BUILD_FUZZERS.
+bgonav_add_test_suite(fuzz LIBS bgonav::harness)
+if(BGONAV_BUILD_FUZZERS)
+  add_subdirectory(fuzz/targets)
+endif()
