@@ -125,6 +125,8 @@ TEST(HostileCli, OutputsOntoInputsAreRefusedBeforeAnyWork)
         {"plan s.yaml --json out.x --svg out.x", "--svg: is also the --json file"},
         {"sim s.yaml --json s.yaml", "--json: is one of the inputs"},
         {"sim m.yaml --svg m.map", "--svg: is one of the inputs"},
+        {"plan s.yaml --html s.yaml", "--html: is one of the inputs"},
+        {"sim m.yaml --html m.map", "--html: is one of the inputs"},
         {"bench s.yaml --planners rrt-connect --runs 1 --log s.yaml", "--log: is one of the inputs"},
     };
     for (const Case &c : cases)
@@ -145,10 +147,13 @@ TEST(HostileCli, AFailedPlanLeavesExistingOutputsByteIdentical)
     const std::string before = "{\"an earlier\": \"report\"}\n";
     cli_test::writeText(dir.file("out.json"), before);
     cli_test::writeText(dir.file("out.svg"), before);
-    const auto run = runCapped(dir, "plan enclosed.yaml --planner rrt --time-limit 0.2 --json out.json --svg out.svg");
+    cli_test::writeText(dir.file("out.html"), before);
+    const auto run = runCapped(
+        dir, "plan enclosed.yaml --planner rrt --time-limit 0.2 --json out.json --svg out.svg --html out.html");
     expectOneLineError(run, {"no path found within the time limit of 200 ms"});
     EXPECT_EQ(cli_test::readText(dir.file("out.json")), before);
     EXPECT_EQ(cli_test::readText(dir.file("out.svg")), before);
+    EXPECT_EQ(cli_test::readText(dir.file("out.html")), before);
     // A successful run replaces them, and leaves no temporary file beside them.
     cli_test::writeText(dir.file("s.yaml"), kScenario);
     const auto ok = runCapped(dir, "plan s.yaml -q --json out.json");

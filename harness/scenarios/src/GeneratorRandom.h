@@ -1,6 +1,6 @@
 #pragma once
 
-// The scenario generator's random numbers and the pieces its families share (private to harness/src).
+// The scenario generator's random numbers and the pieces its families share (private to harness/scenarios).
 
 #include <cmath>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #pragma once
 
-// What the feasibility oracle and its checks measure (private to harness/src): the UAV disc's clearance to the
+// What the feasibility oracle and its checks measure (private to harness/scenarios): the UAV disc's clearance to the
 // static boxes and to the movers' true boxes at a time, and the limits the simulation holds the UAV to.
 
 #include <algorithm>

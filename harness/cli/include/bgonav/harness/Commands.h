@@ -34,10 +34,10 @@ namespace bgonav
     void addReproduceCommand(CLI::App &app);
 
     /** \brief `bgonav generate FAMILY --count N --seed S --out DIR`: scenario files of a generated family
-        (harness/src/GenerateCommand.cpp). */
+        (harness/cli/src/GenerateCommand.cpp). */
     void addGenerateCommand(CLI::App &app);
 
     /** \brief `bgonav oracle SCENARIO --seed S --runs N`: the feasibility oracle on one scenario
-        (harness/src/OracleCommand.cpp). */
+        (harness/cli/src/OracleCommand.cpp). */
     void addOracleCommand(CLI::App &app);
 }  // namespace bgonav
