@@ -225,108 +225,143 @@ namespace
         row("re-validation (discrete)", s.revalidation);
         std::printf("  repair rounds per run (median): %.1f\n", bgonav::benchmark::median(s.repairRounds));
     }
-}  // namespace
 
-int main(int argc, char **argv)
-{
-    int layouts = 24, runs = 50;
-    std::uint32_t seed = 1;
-    bool bgoOnly = false;
-    Params params;
-    for (int i = 1; i < argc; ++i)
+    struct Options
     {
-        const std::string arg = argv[i];
-        const bool hasValue = i + 1 < argc;
-        if (arg == "--layouts" && hasValue)
-            layouts = std::atoi(argv[++i]);
-        else if (arg == "--runs" && hasValue)
-            runs = std::atoi(argv[++i]);
-        else if (arg == "--seed" && hasValue)
-            seed = static_cast<std::uint32_t>(std::atol(argv[++i]));
-        else if (arg == "--quick")
+        int layouts = 24, runs = 50;
+        std::uint32_t seed = 1;
+        bool bgoOnly = false;
+        Params params;
+    };
+
+    /** \brief Reads the command line into \a o; returns the exit code of a usage error, or -1 to go on. */
+    int parseOptions(int argc, char **argv, Options &o)
+    {
+        for (int i = 1; i < argc; ++i)
         {
-            layouts = 4;
-            runs = 10;
-        }
-        else if (arg == "--bgo-only")
-            bgoOnly = true;
-        else if (arg == "--param" && hasValue)
-        {
-            const std::string kv = argv[++i];
-            const auto eq = kv.find('=');
-            if (eq == std::string::npos)
+            const std::string arg = argv[i];
+            const bool hasValue = i + 1 < argc;
+            if (arg == "--layouts" && hasValue)
+                o.layouts = std::atoi(argv[++i]);
+            else if (arg == "--runs" && hasValue)
+                o.runs = std::atoi(argv[++i]);
+            else if (arg == "--seed" && hasValue)
+                o.seed = static_cast<std::uint32_t>(std::atol(argv[++i]));
+            else if (arg == "--quick")
             {
-                std::cerr << "error: --param expects KEY=VALUE, got '" << kv << "'\n";
+                o.layouts = 4;
+                o.runs = 10;
+            }
+            else if (arg == "--bgo-only")
+                o.bgoOnly = true;
+            else if (arg == "--param" && hasValue)
+            {
+                const std::string kv = argv[++i];
+                const auto eq = kv.find('=');
+                if (eq == std::string::npos)
+                {
+                    std::cerr << "error: --param expects KEY=VALUE, got '" << kv << "'\n";
+                    return 2;
+                }
+                o.params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+            }
+            else
+            {
+                std::cerr << "error: unknown or incomplete argument '" << arg << "'\nusage: forest_first_path_benchmark "
+                          << "[--layouts N] [--runs N] [--seed S] [--quick] [--bgo-only] [--param K=V]...\n";
                 return 2;
             }
-            params.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
         }
-        else
+        if (o.layouts < 1 || o.runs < 1 || o.seed < 1)
         {
-            std::cerr << "error: unknown or incomplete argument '" << arg << "'\nusage: forest_first_path_benchmark "
-                      << "[--layouts N] [--runs N] [--seed S] [--quick] [--bgo-only] [--param K=V]...\n";
+            std::cerr << "error: --layouts and --runs must be >= 1 and --seed >= 1\n";
             return 2;
         }
+        return -1;
     }
-    if (layouts < 1 || runs < 1 || seed < 1)
-    {
-        std::cerr << "error: --layouts and --runs must be >= 1 and --seed >= 1\n";
-        return 2;
-    }
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
-    std::printf("forests: 100 x 100 m, 40-120 boxes of 1-8 m, disc radius %.1f m, %d layouts x %d runs, interleaved\n",
-                kRadius, layouts, runs);
-    std::printf("%-6s %5s %9s | %10s %10s %7s | %8s %8s\n", "layout", "boxes", "ref (m)", "BGO ms", "RRTC ms",
-                "ratio", "BGO len", "RRTC len");
-    Sample allBgo, allRrtc;
-    std::vector<double> timeRatios;
-    StageSamples stages;
-    std::uint32_t layoutSeed = seed;
-    for (int l = 0; l < layouts; ++l)
+    /** \brief Both planners' samples over all layouts, the per-layout time ratios and BGO's stage times. */
+    struct Totals
     {
-        Layout layout;
-        do
-            layout = drawLayout(layoutSeed++);
-        while (!layout.world);
         Sample bgo, rrtc;
-        for (int r = 0; r < runs; ++r)
+        std::vector<double> timeRatios;
+        StageSamples stages;
+    };
+
+    void append(Sample &all, const Sample &one)
+    {
+        all.seconds.insert(all.seconds.end(), one.seconds.begin(), one.seconds.end());
+        all.relativeLength.insert(all.relativeLength.end(), one.relativeLength.begin(), one.relativeLength.end());
+        all.invalid += one.invalid;
+    }
+
+    /** \brief The runs of one layout, the two planners interleaved (alternating which goes first), and its table line. */
+    void runLayout(const Layout &layout, const Options &o, Totals &totals)
+    {
+        Sample bgo, rrtc;
+        for (int r = 0; r < o.runs; ++r)
         {
             const std::uint32_t runSeed = 1000u * layout.seed + static_cast<std::uint32_t>(r) + 1u;
             const bool bgoFirst = r % 2 == 0;
             for (int k = 0; k < 2; ++k)
             {
                 const bool isBgo = (k == 0) == bgoFirst;
-                if (!isBgo && bgoOnly)
+                if (!isBgo && o.bgoOnly)
                     continue;
                 bgonav::PostProcessingTimes times;
-                const Run run = runOnce(layout, isBgo, runSeed, params, isBgo ? &times : nullptr);
+                const Run run = runOnce(layout, isBgo, runSeed, o.params, isBgo ? &times : nullptr);
                 (isBgo ? bgo : rrtc).add(run);
                 if (isBgo && std::isfinite(run.seconds))
-                    stages.add(run.seconds, times);
+                    totals.stages.add(run.seconds, times);
             }
         }
         const double tb = bgonav::benchmark::median(bgo.seconds), tr = bgonav::benchmark::median(rrtc.seconds);
-        timeRatios.push_back(tb / tr);
+        totals.timeRatios.push_back(tb / tr);
         std::printf("%-6u %5zu %9.2f | %10.3f %10.3f %7.2f | %8.4f %8.4f%s\n", layout.seed,
                     layout.world->obstacles().size(), layout.reference, 1e3 * tb, 1e3 * tr, tb / tr,
                     bgonav::benchmark::median(bgo.relativeLength), bgonav::benchmark::median(rrtc.relativeLength),
                     bgo.invalid + rrtc.invalid ? "  (invalid paths!)" : "");
-        allBgo.seconds.insert(allBgo.seconds.end(), bgo.seconds.begin(), bgo.seconds.end());
-        allBgo.relativeLength.insert(allBgo.relativeLength.end(), bgo.relativeLength.begin(), bgo.relativeLength.end());
-        allBgo.invalid += bgo.invalid;
-        allRrtc.seconds.insert(allRrtc.seconds.end(), rrtc.seconds.begin(), rrtc.seconds.end());
-        allRrtc.relativeLength.insert(allRrtc.relativeLength.end(), rrtc.relativeLength.begin(),
-                                      rrtc.relativeLength.end());
-        allRrtc.invalid += rrtc.invalid;
+        append(totals.bgo, bgo);
+        append(totals.rrtc, rrtc);
     }
-    const double tb = bgonav::benchmark::median(allBgo.seconds), tr = bgonav::benchmark::median(allRrtc.seconds);
-    std::printf("\noverall (%zu runs each): BGO %.3f ms, RRTC + simplifyMax %.3f ms, pooled ratio %.2f; median of the "
-                "per-layout ratios %.2f\n",
-                allBgo.seconds.size(), 1e3 * tb, 1e3 * tr, tb / tr, bgonav::benchmark::median(timeRatios));
-    std::printf("length / reference (median): BGO %.4f, RRTC + simplifyMax %.4f; invalid paths: BGO %d, RRTC %d\n",
-                bgonav::benchmark::median(allBgo.relativeLength), bgonav::benchmark::median(allRrtc.relativeLength),
-                allBgo.invalid, allRrtc.invalid);
-    printStages(stages);
+
+    /** \brief The pooled times and lengths over every layout, then BGO's stage times. */
+    void printSummary(const Totals &totals)
+    {
+        const double tb = bgonav::benchmark::median(totals.bgo.seconds),
+                     tr = bgonav::benchmark::median(totals.rrtc.seconds);
+        std::printf("\noverall (%zu runs each): BGO %.3f ms, RRTC + simplifyMax %.3f ms, pooled ratio %.2f; median of "
+                    "the per-layout ratios %.2f\n",
+                    totals.bgo.seconds.size(), 1e3 * tb, 1e3 * tr, tb / tr,
+                    bgonav::benchmark::median(totals.timeRatios));
+        std::printf("length / reference (median): BGO %.4f, RRTC + simplifyMax %.4f; invalid paths: BGO %d, RRTC %d\n",
+                    bgonav::benchmark::median(totals.bgo.relativeLength),
+                    bgonav::benchmark::median(totals.rrtc.relativeLength), totals.bgo.invalid, totals.rrtc.invalid);
+        printStages(totals.stages);
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    Options o;
+    if (const int code = parseOptions(argc, argv, o); code >= 0)
+        return code;
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+
+    std::printf("forests: 100 x 100 m, 40-120 boxes of 1-8 m, disc radius %.1f m, %d layouts x %d runs, interleaved\n",
+                kRadius, o.layouts, o.runs);
+    std::printf("%-6s %5s %9s | %10s %10s %7s | %8s %8s\n", "layout", "boxes", "ref (m)", "BGO ms", "RRTC ms",
+                "ratio", "BGO len", "RRTC len");
+    Totals totals;
+    std::uint32_t layoutSeed = o.seed;
+    for (int l = 0; l < o.layouts; ++l)
+    {
+        Layout layout;
+        do
+            layout = drawLayout(layoutSeed++);
+        while (!layout.world);
+        runLayout(layout, o, totals);
+    }
+    printSummary(totals);
     return 0;
 }

@@ -389,51 +389,83 @@ namespace
             std::printf("\n");
         }
     }
-}  // namespace
 
-int main(int argc, char **argv)
-{
-    ompl::RNG::setSeed(42);
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    const bool sweepOnly = argc > 1 && std::string(argv[1]) == "sweep";
-    const int runArg = sweepOnly ? 2 : 1;
-    const int runs = argc > runArg ? std::max(1, std::atoi(argv[runArg])) : 50;
-    if (sweepOnly)
+    using Params = std::vector<std::pair<std::string, std::string>>;
+
+    struct Options
     {
-        sweep(runs);
-        return 0;
+        bool sweepOnly{false};
+        int runs{50};
+        bool filtered{false};  ///< a filter argument was given (the trap problem is then skipped)
+        std::string filter;    ///< ';'-separated label parts to keep
+    };
+
+    Options parseOptions(int argc, char **argv)
+    {
+        Options o;
+        o.sweepOnly = argc > 1 && std::string(argv[1]) == "sweep";
+        const int runArg = o.sweepOnly ? 2 : 1;
+        o.runs = argc > runArg ? std::max(1, std::atoi(argv[runArg])) : 50;
+        o.filtered = argc > 2;
+        if (o.filtered)
+            o.filter = argv[2];
+        return o;
     }
 
-    const std::vector<std::pair<std::string, std::string>> thesis{{"range", "2"}, {"attraction", "2"}};
-    auto with = [&](std::vector<std::pair<std::string, std::string>> extra)
+    const Params kThesis{{"range", "2"}, {"attraction", "2"}};
+    const std::string kBgo = "BGO-RRT-Connect (mu 2, alpha 2)";
+
+    Params withThesis(const Params &extra)
     {
-        auto p = thesis;
+        auto p = kThesis;
         p.insert(p.end(), extra.begin(), extra.end());
         return p;
-    };
-    const std::vector<Config> configs{
-        {"RRT (range 2)", "rrt", {{"range", "2"}}, false},
-        {"RRT (range 2) + simplifyMax", "rrt", {{"range", "2"}}, true},
-        {"RRTConnect (range 2)", "rrt-connect", {{"range", "2"}}, false},
-        {"RRTConnect (range 2) + simplifyMax", "rrt-connect", {{"range", "2"}}, true},
-        {"RRTConnect (auto range)", "rrt-connect", {}, false},
-        {"RRTConnect (auto) + simplifyMax", "rrt-connect", {}, true},
-        {"BGO-RRT (mu 2, alpha 2)", "bgo-rrt", thesis, false},
-        {"BGO-RRT-Connect (mu 2, alpha 2)", "bgo-rrt-connect", thesis, false},
-        {"BGO-RRT-Connect (target nearest)", "bgo-rrt-connect", with({{"attraction_target", "nearest"}}), false},
-        {"BGO-RRT-Connect (tree only)", "bgo-rrt-connect", with({{"prune", "false"}, {"smooth", "false"}}), false},
-        {"BGO-RRT-Connect (prune only)", "bgo-rrt-connect", with({{"tighten", "false"}, {"smooth", "false"}}), false},
-        {"BGO-RRT-Connect (prune + tighten)", "bgo-rrt-connect", with({{"smooth", "false"}}), false},
-        {"BGO-RRT-Connect (thesis: no tighten)", "bgo-rrt-connect", with({{"tighten", "false"}}), false},
-        {"BGO-RRT (thesis: no tighten)", "bgo-rrt", with({{"tighten", "false"}}), false},
-    };
-    const std::string bgo = "BGO-RRT-Connect (mu 2, alpha 2)";
-    // Optional second argument: keep only the configurations whose label contains one of the ';'-separated parts
-    // (e.g. to count instructions of two rows under callgrind, which the machine's load cannot distort).
-    std::vector<Config> selected;
-    if (argc > 2)
+    }
+
+    /** \brief The rows of the T3 and Moving AI tables: OMPL's planners raw and simplified, and BGO's ablations. */
+    std::vector<Config> tableConfigs()
     {
-        const std::string filter = std::string(";") + argv[2] + ";";
+        return {
+            {"RRT (range 2)", "rrt", {{"range", "2"}}, false},
+            {"RRT (range 2) + simplifyMax", "rrt", {{"range", "2"}}, true},
+            {"RRTConnect (range 2)", "rrt-connect", {{"range", "2"}}, false},
+            {"RRTConnect (range 2) + simplifyMax", "rrt-connect", {{"range", "2"}}, true},
+            {"RRTConnect (auto range)", "rrt-connect", {}, false},
+            {"RRTConnect (auto) + simplifyMax", "rrt-connect", {}, true},
+            {"BGO-RRT (mu 2, alpha 2)", "bgo-rrt", kThesis, false},
+            {kBgo, "bgo-rrt-connect", kThesis, false},
+            {"BGO-RRT-Connect (target nearest)", "bgo-rrt-connect", withThesis({{"attraction_target", "nearest"}}), false},
+            {"BGO-RRT-Connect (tree only)", "bgo-rrt-connect", withThesis({{"prune", "false"}, {"smooth", "false"}}),
+             false},
+            {"BGO-RRT-Connect (prune only)", "bgo-rrt-connect",
+             withThesis({{"tighten", "false"}, {"smooth", "false"}}), false},
+            {"BGO-RRT-Connect (prune + tighten)", "bgo-rrt-connect", withThesis({{"smooth", "false"}}), false},
+            {"BGO-RRT-Connect (thesis: no tighten)", "bgo-rrt-connect", withThesis({{"tighten", "false"}}), false},
+            {"BGO-RRT (thesis: no tighten)", "bgo-rrt", withThesis({{"tighten", "false"}}), false},
+        };
+    }
+
+    /** \brief The rows of the trap table: the AttractionSchedule's decay on and off. */
+    std::vector<Config> trapConfigs()
+    {
+        return {
+            {"RRT (range 2)", "rrt", {{"range", "2"}}, false},
+            {"RRTConnect (range 2)", "rrt-connect", {{"range", "2"}}, false},
+            {"BGO-RRT (default decay)", "bgo-rrt", kThesis, false},
+            {"BGO-RRT decay 1 (mechanism off)", "bgo-rrt", withThesis({{"attraction_decay", "1"}}), false},
+            {"BGO-RRT-Connect (default decay)", "bgo-rrt-connect", kThesis, false},
+            {"BGO-RRT-Connect decay 1 (off)", "bgo-rrt-connect", withThesis({{"attraction_decay", "1"}}), false},
+        };
+    }
+
+    /** \brief With a filter, only the configurations whose label contains one of its ';'-separated parts (e.g. to
+     * count instructions of two rows under callgrind, which the machine's load cannot distort). */
+    std::vector<Config> selectConfigs(const std::vector<Config> &configs, const Options &o)
+    {
+        if (!o.filtered)
+            return configs;
+        std::vector<Config> selected;
+        const std::string filter = ";" + o.filter + ";";
         for (const auto &c : configs)
         {
             bool keep = false;
@@ -442,25 +474,12 @@ int main(int argc, char **argv)
             if (keep)
                 selected.push_back(c);
         }
-    }
-    else
-        selected = configs;
-
-    try
-    {
-        const Problem t3 = boxProblem("t3_bidirectional.yaml", "T3", 5.0);
-        const auto rows = run(t3, selected, runs);
-        compare(t3, selected, rows, bgo, "RRTConnect (range 2) + simplifyMax");
-        compare(t3, selected, rows, bgo, "RRTConnect (auto) + simplifyMax");
-    }
-    catch (const std::exception &e)
-    {
-        std::printf("T3 skipped: %s\n", e.what());
+        return selected;
     }
 
-    try
+    /** \brief den312d, scenario line 'bucket 31: (60,12) -> (63,76)', with the octile optimum of its .scen file. */
+    Problem den312dProblem()
     {
-        // den312d, scenario line 'bucket 31: (60,12) -> (63,76)', read from the .scen file with its optimum.
         const std::string dir = std::string(BGONAV_DATA_DIR) + "/movingai/dao/";
         const std::string map = dir + "den312d.map";
         double octile = std::nan("");
@@ -489,26 +508,47 @@ int main(int argc, char **argv)
                       "octile optimum %.3f cells from the .scen line (8-connected grid, point robot). It is NOT the "
                       "any-angle optimum, which is shorter, so 'vs ref' may be negative",
                       octile);
-        const Problem p{"Moving AI dao/den312d (scen bucket 31, cells 1 m)", worldOf(den), den.planningRadius(),
-                        den.start.head<2>(), den.goal.head<2>(), 5.0, text, octile};
-        const auto rows = run(p, selected, runs);
-        compare(p, selected, rows, bgo, "RRTConnect (range 2) + simplifyMax");
-        compare(p, selected, rows, bgo, "RRTConnect (auto) + simplifyMax");
+        return {"Moving AI dao/den312d (scen bucket 31, cells 1 m)", worldOf(den), den.planningRadius(),
+                den.start.head<2>(), den.goal.head<2>(), 5.0, text, octile};
+    }
+
+    /** \brief One problem's table, then BGO-RRT-Connect against both simplified RRTConnect rows. */
+    void runAndCompare(const Problem &problem, const std::vector<Config> &selected, int runs)
+    {
+        const auto rows = run(problem, selected, runs);
+        compare(problem, selected, rows, kBgo, "RRTConnect (range 2) + simplifyMax");
+        compare(problem, selected, rows, kBgo, "RRTConnect (auto) + simplifyMax");
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    ompl::RNG::setSeed(42);
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const Options o = parseOptions(argc, argv);
+    if (o.sweepOnly)
+    {
+        sweep(o.runs);
+        return 0;
+    }
+    const std::vector<Config> selected = selectConfigs(tableConfigs(), o);
+    try
+    {
+        runAndCompare(boxProblem("t3_bidirectional.yaml", "T3", 5.0), selected, o.runs);
+    }
+    catch (const std::exception &e)
+    {
+        std::printf("T3 skipped: %s\n", e.what());
+    }
+    try
+    {
+        runAndCompare(den312dProblem(), selected, o.runs);
     }
     catch (const std::exception &e)
     {
         std::printf("Moving AI skipped: %s\n", e.what());
     }
-
-    const std::vector<Config> trapConfigs{
-        {"RRT (range 2)", "rrt", {{"range", "2"}}, false},
-        {"RRTConnect (range 2)", "rrt-connect", {{"range", "2"}}, false},
-        {"BGO-RRT (default decay)", "bgo-rrt", thesis, false},
-        {"BGO-RRT decay 1 (mechanism off)", "bgo-rrt", with({{"attraction_decay", "1"}}), false},
-        {"BGO-RRT-Connect (default decay)", "bgo-rrt-connect", thesis, false},
-        {"BGO-RRT-Connect decay 1 (off)", "bgo-rrt-connect", with({{"attraction_decay", "1"}}), false},
-    };
-    if (argc <= 2)
-        run(trapProblem(), trapConfigs, std::min(runs, 20));
+    if (!o.filtered)
+        run(trapProblem(), trapConfigs(), std::min(o.runs, 20));
     return 0;
 }

@@ -331,6 +331,138 @@ namespace
         all.times.insert(all.times.end(), tally.times.begin(), tally.times.end());
         all.ratios.insert(all.ratios.end(), tally.ratios.begin(), tally.ratios.end());
     }
+
+    bool isLattice(const std::string &planner) { return planner == "astar" || planner == "dijkstra"; }
+
+    /** \brief What the runs of every map add up to: the table rows, the pooled octile rows and the audit count. */
+    struct Results
+    {
+        std::ostringstream table;
+        std::vector<std::string> rowNames;
+        std::size_t checkerDisagreements{0};
+        std::vector<Tally> pooled;  // per row name, over the octile maps
+    };
+
+    /** \brief With --csv: the file with its header line (closed when no file was asked for). */
+    std::ofstream openCsv(const std::string &csvFile)
+    {
+        std::ofstream csv;
+        if (!csvFile.empty())
+        {
+            csv.open(csvFile);
+            csv << "map,problem,bucket,planner,status,solved,valid,seconds,length,optimum,simplify_seconds,"
+                   "simplified_length,simplified_valid\n";
+        }
+        return csv;
+    }
+
+    /** \brief One planner on every problem of one map: its table rows (raw and, for RRTConnect, simplified). */
+    void runPlanner(const MapSet &set, const std::string &size, const bgonav::OccupancyGrid &grid,
+                    const bgonav::Scenario &scenario, const std::shared_ptr<const bgonav::World> &world,
+                    const std::vector<Problem> &problems, const std::string &planner, const Options &o,
+                    std::ofstream &csv, Results &results)
+    {
+        const bool simplify = planner == "rrt-connect";
+        const double limit = isLattice(planner) ? o.latticeTimeLimit : o.timeLimit;
+        Tally raw, simplified;
+        const auto plannerBegin = std::chrono::steady_clock::now();
+        bgonav::Progress progress(set.label + " " + planner, problems.size());
+        for (std::size_t k = 0; k < problems.size(); ++k, progress.advance())
+        {
+            const Problem &p = problems[k];
+            const Eigen::Vector2d s = bgonav::movingAiCellCenter(grid, p.sx, p.sy);
+            const Eigen::Vector2d g = bgonav::movingAiCellCenter(grid, p.gx, p.gy);
+            const Query q = runQuery(scenario, world, grid, {s.x(), s.y(), 0.0}, {g.x(), g.y(), 0.0}, planner, limit,
+                                     o.seed + std::uint32_t(k), simplify);
+            results.checkerDisagreements += q.checkersDisagree ? 1 : 0;
+            raw.add(q, q.valid, q.seconds, q.length, p.optimum, o.timeLimit);
+            if (simplify)
+                simplified.add(q, q.simplifiedValid, q.seconds + q.simplifySeconds, q.simplifiedLength, p.optimum,
+                               o.timeLimit);
+            if (csv.is_open())
+                csv << '"' << set.label << "\"," << k << ',' << p.bucket << ',' << planner << ','
+                    << q.status.asString() << ',' << q.solved << ',' << q.valid << ',' << q.seconds << ','
+                    << q.length << ',' << p.optimum << ',' << q.simplifySeconds << ',' << q.simplifiedLength << ','
+                    << q.simplifiedValid << std::endl;
+        }
+        std::vector<std::pair<std::string, const Tally *>> rows{{planner, &raw}};
+        if (simplify)
+            rows.emplace_back(planner + " + simplify", &simplified);
+        for (const auto &[name, tally] : rows)
+        {
+            results.table << tableRow(set.label, size, set.reference, name, *tally);
+            if (set.reference != "octile")
+                continue;
+            pool(results.rowNames, results.pooled, name, *tally);
+        }
+        progress.finish();
+        std::cerr << "  " << planner << ": " << raw.success << "/" << problems.size() << " in "
+                  << fmt("%.0f",
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - plannerBegin).count())
+                  << " s" << std::endl;
+    }
+
+    /** \brief Loads one map and its scenario file, picks the problems and runs every planner on them. */
+    void runMap(const MapSet &set, const Options &o, std::ofstream &csv, Results &results)
+    {
+        const std::string dataDir = std::string(BGONAV_DATA_DIR) + "/movingai/";
+        const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(dataDir + set.mapFile, 1.0);
+        const bgonav::Scenario scenario = bgonav::benchmark::gridScenario(grid, set.mapFile);
+        auto world = std::make_shared<const bgonav::World>(scenario.makeWorld());
+        const std::vector<Problem> problems = spread(readScenario(dataDir + set.scenFile), o.problemsPerMap);
+        const std::string size = std::to_string(grid.width) + "x" + std::to_string(grid.height);
+        std::cerr << set.label << ": " << size << ", " << scenario.boxes.size() << " boxes, " << problems.size()
+                  << " problems (buckets " << problems.front().bucket << ".." << problems.back().bucket << ")"
+                  << std::endl;
+        for (const auto &planner : o.planners)
+            runPlanner(set, size, grid, scenario, world, problems, planner, o, csv, results);
+    }
+
+    /** \brief The pooled octile table and the notes on paths below the optimum and checker disagreements. */
+    std::string notesText(const Results &results, const Options &o)
+    {
+        std::ostringstream notes;
+        notes << "\nAll octile maps pooled (the any-angle rows are left out: their reference is a different optimum):\n\n"
+              << tableHeader(o.timeLimit);
+        for (std::size_t i = 0; i < results.rowNames.size(); ++i)
+            notes << tableRow("all octile maps", "-", "octile", results.rowNames[i], results.pooled[i]);
+        notes << "\nPaths shorter than the octile optimum by more than " << kOptimumRounding
+              << " m (the scenario files round it to 2-8 decimals): any-angle paths leave the 8-connected lattice and "
+                 "may pass a blocked cell's corner at the planning radius, so the octile optimum bounds only lattice "
+                 "paths from below:";
+        for (std::size_t i = 0; i < results.rowNames.size(); ++i)
+            notes << (i ? ";" : "") << " " << results.rowNames[i] << " " << results.pooled[i].belowOptimum << " of "
+                  << results.pooled[i].ratios.size();
+        notes << ". Queries where World::isSegmentFree and the grid audit judged a returned path differently: "
+              << results.checkerDisagreements << ".\n";
+        return notes.str();
+    }
+
+    /** \brief The provenance line and the method: problems, limits, what counts as success, time and length. */
+    std::string headerText(const std::string &provenance, const Options &o)
+    {
+        std::ostringstream header;
+        header << provenance << "\n\nMoving AI maps: " << o.problemsPerMap
+               << " problems per map spread over the buckets sorted by length (the smallest and the largest bucket "
+                  "always included), time limit "
+               << o.timeLimit << " s per query";
+        if (o.latticeTimeLimit != o.timeLimit)
+            header << " (astar: " << o.latticeTimeLimit << " s, so that the reference planner finishes every problem; "
+                   << "\"success within " << o.timeLimit << " s\" compares all planners at the same budget)";
+        header << ", planning radius 1 mm, 1 cell = 1 m, start and goal at cell centres, seed " << o.seed
+               << " (problem k uses seed + k).\n\n"
+               << "Success = an exact path within the time limit that passes two exact collision checks at the "
+                  "planning radius: World::isSegmentFree on the merged boxes the planners use, and an audit against "
+                  "the grid's blocked cells (exact segment-square distance); a returned path that fails either counts "
+                  "as \"invalid path\"; \"time out\" = no exact path when the limit ran out (RRTConnect then returns "
+                  "an approximate one). Time = Planner::solve() wall time of the successful queries; for \"rrt-connect "
+                  "+ simplify\" solve + OMPL PathSimplifier::simplify (the simplifyMax loop, stopped after the time "
+                  "limit). Length / optimum over the successful queries, against the scenario's octile optimum "
+                  "(8-connected, no corner cutting) or, for \"AcrosstheCape (any-angle)\", the GPPC any-angle optimum "
+                  "(defined between cell corners, so a cell-centre path can be slightly above it even when "
+                  "optimal).\n\n";
+        return header.str();
+    }
 }  // namespace
 
 int main(int argc, char **argv)
@@ -340,127 +472,27 @@ int main(int argc, char **argv)
     Options o;
     if (const int code = parseOptions(argc, argv, o); code >= 0)
         return code;
-    const std::size_t problemsPerMap = o.problemsPerMap;
-    const double timeLimit = o.timeLimit, latticeTimeLimit = o.latticeTimeLimit;
-    const std::uint32_t seed = o.seed;
-    const std::vector<std::string> &planners = o.planners, &mapFilter = o.mapFilter;
-    const std::string &outFile = o.outFile, &csvFile = o.csvFile;
-    auto isLattice = [](const std::string &planner) { return planner == "astar" || planner == "dijkstra"; };
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    const std::string dataDir = std::string(BGONAV_DATA_DIR) + "/movingai/";
-    std::ofstream csv;
-    if (!csvFile.empty())
-    {
-        csv.open(csvFile);
-        csv << "map,problem,bucket,planner,status,solved,valid,seconds,length,optimum,simplify_seconds,"
-               "simplified_length,simplified_valid\n";
-    }
+    std::ofstream csv = openCsv(o.csvFile);
 
-    std::ostringstream table;
-    table << tableHeader(timeLimit);
-    std::vector<std::string> rowNames;
-    std::size_t checkerDisagreements = 0;
-    std::vector<Tally> pooled;  // per row name, over the octile maps
+    Results results;
+    results.table << tableHeader(o.timeLimit);
     for (const auto &set : kMaps)
-    {
-        if (!mapFilter.empty() && std::find(mapFilter.begin(), mapFilter.end(), set.label) == mapFilter.end())
-            continue;
-        const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(dataDir + set.mapFile, 1.0);
-        const bgonav::Scenario scenario = bgonav::benchmark::gridScenario(grid, set.mapFile);
-        auto world = std::make_shared<const bgonav::World>(scenario.makeWorld());
-        const std::vector<Problem> problems = spread(readScenario(dataDir + set.scenFile), problemsPerMap);
-        const std::string size = std::to_string(grid.width) + "x" + std::to_string(grid.height);
-        std::cerr << set.label << ": " << size << ", " << scenario.boxes.size() << " boxes, " << problems.size()
-                  << " problems (buckets " << problems.front().bucket << ".." << problems.back().bucket << ")"
-                  << std::endl;
-
-        for (const auto &planner : planners)
-        {
-            const bool simplify = planner == "rrt-connect";
-            const double limit = isLattice(planner) ? latticeTimeLimit : timeLimit;
-            Tally raw, simplified;
-            const auto plannerBegin = std::chrono::steady_clock::now();
-            bgonav::Progress progress(set.label + " " + planner, problems.size());
-            for (std::size_t k = 0; k < problems.size(); ++k, progress.advance())
-            {
-                const Problem &p = problems[k];
-                const Eigen::Vector2d s = bgonav::movingAiCellCenter(grid, p.sx, p.sy);
-                const Eigen::Vector2d g = bgonav::movingAiCellCenter(grid, p.gx, p.gy);
-                const Query q = runQuery(scenario, world, grid, {s.x(), s.y(), 0.0}, {g.x(), g.y(), 0.0}, planner,
-                                         limit, seed + std::uint32_t(k), simplify);
-                checkerDisagreements += q.checkersDisagree ? 1 : 0;
-                raw.add(q, q.valid, q.seconds, q.length, p.optimum, timeLimit);
-                if (simplify)
-                    simplified.add(q, q.simplifiedValid, q.seconds + q.simplifySeconds, q.simplifiedLength, p.optimum,
-                                   timeLimit);
-                if (csv.is_open())
-                    csv << '"' << set.label << "\"," << k << ',' << p.bucket << ',' << planner << ','
-                        << q.status.asString() << ',' << q.solved << ',' << q.valid << ',' << q.seconds << ','
-                        << q.length << ',' << p.optimum << ',' << q.simplifySeconds << ',' << q.simplifiedLength << ','
-                        << q.simplifiedValid << std::endl;
-            }
-            std::vector<std::pair<std::string, const Tally *>> rows{{planner, &raw}};
-            if (simplify)
-                rows.emplace_back(planner + " + simplify", &simplified);
-            for (const auto &[name, tally] : rows)
-            {
-                table << tableRow(set.label, size, set.reference, name, *tally);
-                if (set.reference != "octile")
-                    continue;
-                pool(rowNames, pooled, name, *tally);
-            }
-            progress.finish();
-            std::cerr << "  " << planner << ": " << raw.success << "/" << problems.size() << " in "
-                      << fmt("%.0f", std::chrono::duration<double>(std::chrono::steady_clock::now() - plannerBegin)
-                                         .count())
-                      << " s" << std::endl;
-        }
-    }
-
-    std::ostringstream notes;
-    notes << "\nAll octile maps pooled (the any-angle rows are left out: their reference is a different optimum):\n\n"
-          << tableHeader(timeLimit);
-    for (std::size_t i = 0; i < rowNames.size(); ++i)
-        notes << tableRow("all octile maps", "-", "octile", rowNames[i], pooled[i]);
-    notes << "\nPaths shorter than the octile optimum by more than " << kOptimumRounding
-          << " m (the scenario files round it to 2-8 decimals): any-angle paths leave the 8-connected lattice and may "
-             "pass a blocked cell's corner at the planning radius, so the octile optimum bounds only lattice paths "
-             "from below:";
-    for (std::size_t i = 0; i < rowNames.size(); ++i)
-        notes << (i ? ";" : "") << " " << rowNames[i] << " " << pooled[i].belowOptimum << " of "
-              << pooled[i].ratios.size();
-    notes << ". Queries where World::isSegmentFree and the grid audit judged a returned path differently: "
-          << checkerDisagreements << ".\n";
+        if (o.mapFilter.empty() || std::find(o.mapFilter.begin(), o.mapFilter.end(), set.label) != o.mapFilter.end())
+            runMap(set, o, csv, results);
+    const std::string notes = notesText(results, o);
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    std::ostringstream header;
-    header << bgonav::benchmark::provenanceLine(bgonav::benchmark::commandLine(argc, argv), wall, loadBefore)
-           << "\n\nMoving AI maps: " << problemsPerMap
-           << " problems per map spread over the buckets sorted by length (the smallest and the largest bucket "
-              "always included), time limit "
-           << timeLimit << " s per query";
-    if (latticeTimeLimit != timeLimit)
-        header << " (astar: " << latticeTimeLimit << " s, so that the reference planner finishes every problem; "
-               << "\"success within " << timeLimit << " s\" compares all planners at the same budget)";
-    header << ", planning radius 1 mm, 1 cell = 1 m, start and goal at cell centres, seed " << seed
-           << " (problem k uses seed + k).\n\n"
-           << "Success = an exact path within the time limit that passes two exact collision checks at the planning "
-              "radius: World::isSegmentFree on the merged boxes the planners use, and an audit against the grid's "
-              "blocked cells (exact segment-square distance); a returned path that fails either counts as \"invalid "
-              "path\"; \"time out\" = no exact path when the limit ran out (RRTConnect then returns an approximate "
-              "one). Time = Planner::solve() wall time of the successful queries; for \"rrt-connect + simplify\" "
-              "solve + OMPL PathSimplifier::simplify (the simplifyMax loop, stopped after the time limit). Length / "
-              "optimum over the successful queries, against the scenario's octile optimum (8-connected, no corner "
-              "cutting) or, for \"AcrosstheCape (any-angle)\", the GPPC any-angle optimum (defined between cell "
-              "corners, so a cell-centre path can be slightly above it even when optimal).\n\n";
-    std::cout << header.str() << table.str() << notes.str();
-    if (!outFile.empty())
+    const std::string header = headerText(
+        bgonav::benchmark::provenanceLine(bgonav::benchmark::commandLine(argc, argv), wall, loadBefore), o);
+    std::cout << header << results.table.str() << notes;
+    if (!o.outFile.empty())
     {
-        std::ofstream out(outFile);
-        out << header.str() << table.str() << notes.str();
+        std::ofstream out(o.outFile);
+        out << header << results.table.str() << notes;
         if (!out)
         {
-            std::cerr << "public_maps_benchmark: cannot write " << outFile << std::endl;
+            std::cerr << "public_maps_benchmark: cannot write " << o.outFile << std::endl;
             return 1;
         }
     }

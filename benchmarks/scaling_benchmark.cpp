@@ -238,49 +238,53 @@ namespace
         int solved{0}, runs{0};
         double time{0}, peak{0}, heap{0}, vertices{0};
     };
-}  // namespace
 
-int main(int argc, char **argv)
-{
-    const auto begin = std::chrono::steady_clock::now();
-    const std::string loadBefore = bgonav::benchmark::loadAverage();
-    int runs = 3;
-    double timeLimit = 60.0;  // the sampling planners need about 20-60 s on the 1024 x 1024 grid
-    bool quick = false;
-    std::string outFile;
-    for (int i = 1; i < argc; ++i)
+    struct Options
     {
-        const std::string arg = argv[i];
-        if (arg == "--quick")
-            quick = true;
-        else if (arg == "--runs" && i + 1 < argc)
-            runs = std::max(1, std::atoi(argv[++i]));
-        else if (arg == "--time-limit" && i + 1 < argc)
-            timeLimit = std::atof(argv[++i]);
-        else if (arg == "--out" && i + 1 < argc)
-            outFile = argv[++i];
-        else
-        {
-            std::cerr << "usage: scaling_benchmark [--quick] [--runs N] [--time-limit S] [--out FILE.md]\n";
-            return 2;
-        }
-    }
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    const std::vector<std::string> planners{"bgo-rrt-connect", "rrt-connect", "astar"};
-    const std::vector<int> sizes = quick ? std::vector<int>{64, 128} : std::vector<int>{64, 128, 256, 512, 1024};
-    const std::vector<int> boxCounts = quick ? std::vector<int>{10, 100} : std::vector<int>{10, 100, 1000, 10000};
+        int runs = 3;
+        double timeLimit = 60.0;  // the sampling planners need about 20-60 s on the 1024 x 1024 grid
+        bool quick = false;
+        std::string outFile;
+    };
 
-    std::vector<Row> rows;
-    auto run = [&](const std::string &family, const std::string &size, double x, const Problem &problem) {
-        for (const auto &planner : planners)
+    /** \brief Reads the flags into \a o; returns the exit code for a usage error, or -1 to go on. */
+    int parseOptions(int argc, char **argv, Options &o)
+    {
+        for (int i = 1; i < argc; ++i)
         {
-            const int count = planner == "astar" ? 1 : runs;  // A* is deterministic
+            const std::string arg = argv[i];
+            if (arg == "--quick")
+                o.quick = true;
+            else if (arg == "--runs" && i + 1 < argc)
+                o.runs = std::max(1, std::atoi(argv[++i]));
+            else if (arg == "--time-limit" && i + 1 < argc)
+                o.timeLimit = std::atof(argv[++i]);
+            else if (arg == "--out" && i + 1 < argc)
+                o.outFile = argv[++i];
+            else
+            {
+                std::cerr << "usage: scaling_benchmark [--quick] [--runs N] [--time-limit S] [--out FILE.md]\n";
+                return 2;
+            }
+        }
+        return -1;
+    }
+
+    const std::vector<std::string> kPlanners{"bgo-rrt-connect", "rrt-connect", "astar"};
+
+    /** \brief Runs every planner on one problem and appends one row per planner. */
+    void runProblem(std::vector<Row> &rows, const std::string &family, const std::string &size, double x,
+                    const Problem &problem, const Options &o)
+    {
+        for (const auto &planner : kPlanners)
+        {
+            const int count = planner == "astar" ? 1 : o.runs;  // A* is deterministic
             std::vector<double> times, peaks, heaps, vertices;
             Row row{family, size, planner, x, problem.scenario.boxes.size()};
             bgonav::Progress progress(family + " " + size + " " + planner, std::size_t(count));
             for (int r = 0; r < count; ++r, progress.advance())
             {
-                const Measurement m = measure(problem, planner, timeLimit, std::uint32_t(1 + r));
+                const Measurement m = measure(problem, planner, o.timeLimit, std::uint32_t(1 + r));
                 ++row.runs;
                 if (m.solved != 1)
                     continue;
@@ -299,11 +303,21 @@ int main(int argc, char **argv)
                       << fmt("%.1f", row.time * 1000) << " ms" << std::endl;
             rows.push_back(row);
         }
-    };
-    for (int n : sizes)
-        run("grid", std::to_string(n) + "x" + std::to_string(n), double(n) * n, randomGrid(n, 7));
-    for (int k : boxCounts)
-        run("boxes", "1000 m, " + std::to_string(k) + " boxes", double(k), boxWorld(k, 11));
+    }
+
+    /** \brief Both families: the growing grids, then the box worlds with more and more boxes. */
+    std::vector<Row> runAll(const Options &o)
+    {
+        const std::vector<int> sizes = o.quick ? std::vector<int>{64, 128} : std::vector<int>{64, 128, 256, 512, 1024};
+        const std::vector<int> boxCounts =
+            o.quick ? std::vector<int>{10, 100} : std::vector<int>{10, 100, 1000, 10000};
+        std::vector<Row> rows;
+        for (int n : sizes)
+            runProblem(rows, "grid", std::to_string(n) + "x" + std::to_string(n), double(n) * n, randomGrid(n, 7), o);
+        for (int k : boxCounts)
+            runProblem(rows, "boxes", "1000 m, " + std::to_string(k) + " boxes", double(k), boxWorld(k, 11), o);
+        return rows;
+    }
 
     struct Fit
     {
@@ -312,76 +326,108 @@ int main(int argc, char **argv)
         std::string unsolved;  // sizes without a solved run (left out of the fits)
         std::string gridSteps, boxSteps;  // time exponents between consecutive sizes
     };
-    // The slope between each pair of consecutive sizes: a single power law can hide a knee.
-    auto steps = [](const std::vector<double> &x, const std::vector<double> &y) {
+
+    /** \brief The slope between each pair of consecutive sizes: a single power law can hide a knee. */
+    std::string steps(const std::vector<double> &x, const std::vector<double> &y)
+    {
         std::string text;
         for (std::size_t i = 1; i < x.size(); ++i)
             text += (i > 1 ? ", " : "") + fmt("%.2f", slope({x[i - 1], x[i]}, {y[i - 1], y[i]}));
         return text;
-    };
-    std::vector<Fit> fits;
-    for (const auto &planner : planners)
-    {
-        std::vector<double> gx, gt, gm, bx, bt, bm;
-        std::string unsolved;
-        for (const auto &r : rows)
-        {
-            if (r.planner != planner)
-                continue;
-            if (r.solved == 0)
-                unsolved += (unsolved.empty() ? "" : ", ") + r.size;
-            if (r.family == "grid")
-                gx.push_back(r.x), gt.push_back(r.time), gm.push_back(r.heap);
-            else
-                bx.push_back(r.x), bt.push_back(r.time), bm.push_back(r.heap);
-        }
-        fits.push_back({planner, slope(gx, gt), slope(gx, gm), slope(bx, bt), slope(bx, bm), unsolved, steps(gx, gt),
-                        steps(bx, bt)});
     }
+
+    /** \brief Per planner, the growth exponents of time and heap over both families. */
+    std::vector<Fit> fitGrowth(const std::vector<Row> &rows)
+    {
+        std::vector<Fit> fits;
+        for (const auto &planner : kPlanners)
+        {
+            std::vector<double> gx, gt, gm, bx, bt, bm;
+            std::string unsolved;
+            for (const auto &r : rows)
+            {
+                if (r.planner != planner)
+                    continue;
+                if (r.solved == 0)
+                    unsolved += (unsolved.empty() ? "" : ", ") + r.size;
+                if (r.family == "grid")
+                    gx.push_back(r.x), gt.push_back(r.time), gm.push_back(r.heap);
+                else
+                    bx.push_back(r.x), bt.push_back(r.time), bm.push_back(r.heap);
+            }
+            fits.push_back({planner, slope(gx, gt), slope(gx, gm), slope(bx, bt), slope(bx, bm), unsolved,
+                            steps(gx, gt), steps(bx, bt)});
+        }
+        return fits;
+    }
+
+    /** \brief The method paragraph and the table of every measured row. */
+    void writeRows(std::ostringstream &out, const std::vector<Row> &rows, const Options &o)
+    {
+        out << "Scaling: " << o.runs << " runs per sampling planner (1 for A*, which is deterministic), time limit "
+            << o.timeLimit << " s, medians of the solved runs. (a) Random grids of n x n cells, 10 % blocked (i.i.d., seed "
+               "7), 1 cell = 1 m, start and goal near opposite corners, planning radius 1 mm, A* on the cell-centre "
+               "lattice (1 m); the FCL world holds the blocked cells merged into boxes. (b) A 1000 m x 1000 m world "
+               "with k random boxes of 2-6 m (seed 11), planning radius 0.5 m, A* lattice 5 m (the same lattice for "
+               "every k, so only its collision checks get dearer). Every run is a forked child. Memory: \"heap peak "
+               "added\" = the most C++ heap bytes live during solve() above those live at its start (every operator "
+               "new of the program, OMPL and FCL included; exact); \"RSS peak added\" = VmHWM - VmRSS at the start of "
+               "solve() (whole pages; near 0 while the allocator reuses memory it already holds, so it is coarse).\n\n"
+            << "| family | map | FCL boxes | planner | solved | median time (ms) | median heap peak added (MB) | median "
+               "RSS peak added (MB) | median graph vertices |\n|---|---|---|---|---|---:|---:|---:|---:|\n";
+        for (const auto &r : rows)
+            out << "| " << r.family << " | " << r.size << " | " << r.boxes << " | " << r.planner << " | " << r.solved
+                << "/" << r.runs << " | " << fmt("%.2f", r.time * 1000) << " | " << fmt("%.3f", r.heap) << " | "
+                << fmt("%.2f", r.peak) << " | " << fmt("%.0f", r.vertices) << " |\n";
+    }
+
+    /** \brief The table of growth exponents and one sentence per planner saying how its cost grows. */
+    void writeFits(std::ostringstream &out, const std::vector<Fit> &fits)
+    {
+        out << "\nGrowth exponent b in cost ~ n^b (least-squares slope of log(median) on log(n) over the solved sizes; "
+               "n = cells for the grids, boxes for the box worlds; memory = heap peak added):\n\n"
+            << "| planner | grid: time b vs cells | grid: memory b vs cells | boxes: time b vs boxes | boxes: memory b vs "
+               "boxes | grid: time b per step (cells x4) | boxes: time b per step (boxes x10) | sizes not solved "
+               "(left out of the fit) |\n|---|---:|---:|---:|---:|---|---|---|\n";
+        for (const auto &f : fits)
+            out << "| " << f.planner << " | " << fmt("%.2f", f.gridTime) << " | " << fmt("%.2f", f.gridMemory) << " | "
+                << fmt("%.2f", f.boxTime) << " | " << fmt("%.2f", f.boxMemory) << " | " << f.gridSteps << " | "
+                << f.boxSteps << " | " << (f.unsolved.empty() ? std::string("none") : f.unsolved) << " |\n";
+        out << "\nHow the cost grows (from the exponents above; on the grids the number of FCL boxes grows with the "
+               "cells too, so a sampling planner's time mixes more collision geometry with longer paths):\n\n";
+        for (const auto &f : fits)
+            out << "- " << f.planner << ": time " << growthWords(f.gridTime) << " in the number of cells (b = "
+                << fmt("%.2f", f.gridTime) << "; per fourfold step " << f.gridSteps << "), memory "
+                << growthWords(f.gridMemory) << " (b = " << fmt("%.2f", f.gridMemory) << "); in the number of boxes time "
+                << growthWords(f.boxTime) << " (b = " << fmt("%.2f", f.boxTime) << "; per tenfold step " << f.boxSteps
+                << "), memory "
+                << growthWords(f.boxMemory) << " (b = " << fmt("%.2f", f.boxMemory) << ")"
+                << (f.unsolved.empty() ? std::string(".")
+                                       : "; no run solved " + f.unsolved + " within the limit, so b is fitted without it.")
+                << "\n";
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    const auto begin = std::chrono::steady_clock::now();
+    const std::string loadBefore = bgonav::benchmark::loadAverage();
+    Options o;
+    if (const int code = parseOptions(argc, argv, o); code >= 0)
+        return code;
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const std::vector<Row> rows = runAll(o);
+    const std::vector<Fit> fits = fitGrowth(rows);
 
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     std::ostringstream out;
-    out << bgonav::benchmark::provenanceLine(bgonav::benchmark::commandLine(argc, argv), wall, loadBefore) << "\n\n"
-        << "Scaling: " << runs << " runs per sampling planner (1 for A*, which is deterministic), time limit "
-        << timeLimit << " s, medians of the solved runs. (a) Random grids of n x n cells, 10 % blocked (i.i.d., seed "
-           "7), 1 cell = 1 m, start and goal near opposite corners, planning radius 1 mm, A* on the cell-centre "
-           "lattice (1 m); the FCL world holds the blocked cells merged into boxes. (b) A 1000 m x 1000 m world "
-           "with k random boxes of 2-6 m (seed 11), planning radius 0.5 m, A* lattice 5 m (the same lattice for "
-           "every k, so only its collision checks get dearer). Every run is a forked child. Memory: \"heap peak "
-           "added\" = the most C++ heap bytes live during solve() above those live at its start (every operator "
-           "new of the program, OMPL and FCL included; exact); \"RSS peak added\" = VmHWM - VmRSS at the start of "
-           "solve() (whole pages; near 0 while the allocator reuses memory it already holds, so it is coarse).\n\n"
-        << "| family | map | FCL boxes | planner | solved | median time (ms) | median heap peak added (MB) | median "
-           "RSS peak added (MB) | median graph vertices |\n|---|---|---|---|---|---:|---:|---:|---:|\n";
-    for (const auto &r : rows)
-        out << "| " << r.family << " | " << r.size << " | " << r.boxes << " | " << r.planner << " | " << r.solved << "/"
-            << r.runs << " | " << fmt("%.2f", r.time * 1000) << " | " << fmt("%.3f", r.heap) << " | "
-            << fmt("%.2f", r.peak) << " | " << fmt("%.0f", r.vertices) << " |\n";
-    out << "\nGrowth exponent b in cost ~ n^b (least-squares slope of log(median) on log(n) over the solved sizes; "
-           "n = cells for the grids, boxes for the box worlds; memory = heap peak added):\n\n"
-        << "| planner | grid: time b vs cells | grid: memory b vs cells | boxes: time b vs boxes | boxes: memory b vs "
-           "boxes | grid: time b per step (cells x4) | boxes: time b per step (boxes x10) | sizes not solved "
-           "(left out of the fit) |\n|---|---:|---:|---:|---:|---|---|---|\n";
-    for (const auto &f : fits)
-        out << "| " << f.planner << " | " << fmt("%.2f", f.gridTime) << " | " << fmt("%.2f", f.gridMemory) << " | "
-            << fmt("%.2f", f.boxTime) << " | " << fmt("%.2f", f.boxMemory) << " | " << f.gridSteps << " | "
-            << f.boxSteps << " | " << (f.unsolved.empty() ? std::string("none") : f.unsolved) << " |\n";
-    out << "\nHow the cost grows (from the exponents above; on the grids the number of FCL boxes grows with the "
-           "cells too, so a sampling planner's time mixes more collision geometry with longer paths):\n\n";
-    for (const auto &f : fits)
-        out << "- " << f.planner << ": time " << growthWords(f.gridTime) << " in the number of cells (b = "
-            << fmt("%.2f", f.gridTime) << "; per fourfold step " << f.gridSteps << "), memory "
-            << growthWords(f.gridMemory) << " (b = " << fmt("%.2f", f.gridMemory) << "); in the number of boxes time "
-            << growthWords(f.boxTime) << " (b = " << fmt("%.2f", f.boxTime) << "; per tenfold step " << f.boxSteps
-            << "), memory "
-            << growthWords(f.boxMemory) << " (b = " << fmt("%.2f", f.boxMemory) << ")"
-            << (f.unsolved.empty() ? std::string(".")
-                                   : "; no run solved " + f.unsolved + " within the limit, so b is fitted without it.")
-            << "\n";
+    out << bgonav::benchmark::provenanceLine(bgonav::benchmark::commandLine(argc, argv), wall, loadBefore) << "\n\n";
+    writeRows(out, rows, o);
+    writeFits(out, fits);
     std::cout << out.str();
-    if (!outFile.empty())
+    if (!o.outFile.empty())
     {
-        std::ofstream file(outFile);
+        std::ofstream file(o.outFile);
         file << out.str();
         if (!file)
             return 1;

@@ -203,72 +203,80 @@ namespace
                      "[--planners a,b] [--seed S] [--out FILE.md]\n";
         return 2;
     }
-}  // namespace
 
-int main(int argc, char **argv)
-{
-    const auto begin = std::chrono::steady_clock::now();
-    const std::string loadBefore = bgonav::benchmark::loadAverage();
-    std::size_t problemCount = 100;
-    double timeLimit = 1.0, astarLimit = 30.0;
-    std::uint32_t seed = 1;
-    std::vector<std::string> planners{"astar", "bgo-rrt-connect", "bgo-rrt", "rrt-connect"};
-    std::string outFile;
-    for (int i = 1; i < argc; ++i)
+    struct Options
     {
-        const std::string a = argv[i];
-        auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
-        if (a == "--problems")
-            problemCount = std::size_t(std::max(1L, std::atol(next().c_str())));
-        else if (a == "--time-limit")
-            timeLimit = std::atof(next().c_str());
-        else if (a == "--astar-time-limit")
-            astarLimit = std::atof(next().c_str());
-        else if (a == "--planners")
-            planners = splitList(next());
-        else if (a == "--seed")
-            seed = std::uint32_t(std::max(1L, std::atol(next().c_str())));
-        else if (a == "--out")
-            outFile = next();
-        else
-            return usage(("unknown or incomplete option " + a).c_str());
-    }
-    if (!(timeLimit > 0.0) || !(astarLimit > 0.0))
-        return usage("time limits must be positive");
-    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    const std::string data = std::string(BGONAV_DATA_DIR) + "/3d/";
+        std::size_t problemCount = 100;
+        double timeLimit = 1.0, astarLimit = 30.0;
+        std::uint32_t seed = 1;
+        std::vector<std::string> planners{"astar", "bgo-rrt-connect", "bgo-rrt", "rrt-connect"};
+        std::string outFile;
+    };
 
-    // The scenario files of maps/ (their radii and inflation), the problem files from the data folder.
-    const bgonav::Scenario complex = bgonav::loadScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/warframe_complex.yaml");
-    const bgonav::Scenario forest = bgonav::loadScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/forest0.yaml");
+    /** \brief Reads the command line into \a o; returns the exit code of a usage error, or -1 to go on. */
+    int parseOptions(int argc, char **argv, Options &o)
+    {
+        for (int i = 1; i < argc; ++i)
+        {
+            const std::string a = argv[i];
+            auto next = [&]() -> std::string { return i + 1 < argc ? argv[++i] : ""; };
+            if (a == "--problems")
+                o.problemCount = std::size_t(std::max(1L, std::atol(next().c_str())));
+            else if (a == "--time-limit")
+                o.timeLimit = std::atof(next().c_str());
+            else if (a == "--astar-time-limit")
+                o.astarLimit = std::atof(next().c_str());
+            else if (a == "--planners")
+                o.planners = splitList(next());
+            else if (a == "--seed")
+                o.seed = std::uint32_t(std::max(1L, std::atol(next().c_str())));
+            else if (a == "--out")
+                o.outFile = next();
+            else
+                return usage(("unknown or incomplete option " + a).c_str());
+        }
+        if (!(o.timeLimit > 0.0) || !(o.astarLimit > 0.0))
+            return usage("time limits must be positive");
+        return -1;
+    }
+
+    /** \brief One map: its scenario, the problems on it and what their reference length is. */
     struct Set
     {
         std::string label;
-        const bgonav::Scenario *scenario;
+        std::shared_ptr<const bgonav::Scenario> scenario;
         std::vector<Problem> problems;
         std::string reference;
     };
-    std::vector<Set> sets{
-        {"Complex (246x154x205 voxels, " + std::to_string(complex.boxes.size()) + " boxes)", &complex,
-         spreadByReference(bgonav::benchmark::readWarframeScenarios(data + "movingai_warframe/Complex.3dmap.3dscen",
-                                                                   *complex.voxels),
-                           problemCount),
-         "the .3dscen 26-connected optimum"},
-        {"forest0 (100x100x50 voxels of 0.1 m, " + std::to_string(forest.boxes.size()) + " boxes)", &forest,
-         bgonav::benchmark::readForestTrials(data + "forest_gen/start_and_end.csv", 0), "astar's 0.1 m lattice length in this run"}};
-    if (sets[1].problems.size() > problemCount)
-        sets[1].problems.resize(problemCount);
 
-    std::size_t disagreements = 0;
-    std::ostringstream table;
-    table << "| map | planner | success | failures: time out / invalid path / other | median time (ms) | median "
-             "length / reference | min - max length / reference | shorter than the reference |\n"
-             "|---|---|---:|---:|---:|---:|---:|---:|\n";
-    for (Set &set : sets)
+    /** \brief The scenario files of maps/ (their radii and inflation), the problem files from the data folder. */
+    std::vector<Set> buildSets(const Options &o)
+    {
+        const std::string data = std::string(BGONAV_DATA_DIR) + "/3d/";
+        auto complex = std::make_shared<const bgonav::Scenario>(
+            bgonav::loadScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/warframe_complex.yaml"));
+        auto forest = std::make_shared<const bgonav::Scenario>(
+            bgonav::loadScenario(std::string(BGONAV_SOURCE_DIR) + "/maps/forest0.yaml"));
+        std::vector<Set> sets{
+            {"Complex (246x154x205 voxels, " + std::to_string(complex->boxes.size()) + " boxes)", complex,
+             spreadByReference(bgonav::benchmark::readWarframeScenarios(
+                                   data + "movingai_warframe/Complex.3dmap.3dscen", *complex->voxels),
+                               o.problemCount),
+             "the .3dscen 26-connected optimum"},
+            {"forest0 (100x100x50 voxels of 0.1 m, " + std::to_string(forest->boxes.size()) + " boxes)", forest,
+             bgonav::benchmark::readForestTrials(data + "forest_gen/start_and_end.csv", 0),
+             "astar's 0.1 m lattice length in this run"}};
+        if (sets[1].problems.size() > o.problemCount)
+            sets[1].problems.resize(o.problemCount);
+        return sets;
+    }
+
+    /** \brief Every planner on every problem of one map, appending its table rows. */
+    void runSet(Set &set, const Options &o, std::ostringstream &table, std::size_t &disagreements)
     {
         auto world = std::make_shared<const bgonav::World>(set.scenario->makeWorld());
         std::cerr << set.label << ": " << set.problems.size() << " problems" << std::endl;
-        for (const std::string &planner : planners)
+        for (const std::string &planner : o.planners)
         {
             const bool lattice = planner == "astar" || planner == "dijkstra";
             const bool simplify = planner == "rrt-connect";
@@ -278,8 +286,8 @@ int main(int argc, char **argv)
             for (std::size_t k = 0; k < set.problems.size(); ++k, progress.advance())
             {
                 Problem &p = set.problems[k];
-                const Query q = runQuery(*set.scenario, world, p, planner, lattice ? astarLimit : timeLimit,
-                                         seed + std::uint32_t(k), simplify, disagreements);
+                const Query q = runQuery(*set.scenario, world, p, planner, lattice ? o.astarLimit : o.timeLimit,
+                                         o.seed + std::uint32_t(k), simplify, disagreements);
                 // forest0 has no published optimum: astar, run first, sets it.
                 if (lattice && p.reference == 0.0 && q.solved && q.valid)
                     p.reference = q.length;
@@ -296,27 +304,53 @@ int main(int argc, char **argv)
                       << " s" << std::endl;
         }
     }
+
+    /** \brief The method paragraph above the table: problems, limits, references and the audit's count. */
+    std::string methodText(const Options &o, const std::vector<Set> &sets, std::size_t disagreements)
+    {
+        std::ostringstream out;
+        out << "Global planners on public 3D maps: " << o.problemCount << " problems per map, time limit "
+            << fmt("%g", o.timeLimit) << " s (astar " << fmt("%g", o.astarLimit)
+            << " s); references: Complex, " << sets[0].reference << "; forest0, " << sets[1].reference
+            << ". Both references are 26-connected lattice lengths, upper bounds of the shortest path, so an any-angle "
+               "path may be shorter (last column). Times are steady-clock solve() times on this machine. A path counts "
+               "when it is an exact solution that World::isSegmentFree accepts at the radius and that keeps the radius "
+               "from every occupied voxel at points every 1 % of a voxel (an audit that shares no code with the World; "
+               "it refused "
+            << disagreements << " path(s) the World accepted).\n\n";
+        return out.str();
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    const auto begin = std::chrono::steady_clock::now();
+    const std::string loadBefore = bgonav::benchmark::loadAverage();
+    Options o;
+    if (const int code = parseOptions(argc, argv, o); code >= 0)
+        return code;
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    std::vector<Set> sets = buildSets(o);
+
+    std::size_t disagreements = 0;
+    std::ostringstream table;
+    table << "| map | planner | success | failures: time out / invalid path / other | median time (ms) | median "
+             "length / reference | min - max length / reference | shorter than the reference |\n"
+             "|---|---|---:|---:|---:|---:|---:|---:|\n";
+    for (Set &set : sets)
+        runSet(set, o, table, disagreements);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     std::ostringstream out;
     out << bgonav::benchmark::provenanceLine(bgonav::benchmark::commandLine(argc, argv), wall, loadBefore) << "\n\n"
-        << "Global planners on public 3D maps: " << problemCount << " problems per map, time limit "
-        << fmt("%g", timeLimit) << " s (astar " << fmt("%g", astarLimit)
-        << " s); references: Complex, " << sets[0].reference << "; forest0, " << sets[1].reference
-        << ". Both references are 26-connected lattice lengths, upper bounds of the shortest path, so an any-angle "
-           "path may be shorter (last column). Times are steady-clock solve() times on this machine. A path counts "
-           "when it is an exact solution that World::isSegmentFree accepts at the radius and that keeps the radius "
-           "from every occupied voxel at points every 1 % of a voxel (an audit that shares no code with the World; "
-           "it refused "
-        << disagreements << " path(s) the World accepted).\n\n"
-        << table.str();
+        << methodText(o, sets, disagreements) << table.str();
     std::cout << out.str();
-    if (!outFile.empty())
+    if (!o.outFile.empty())
     {
-        std::ofstream f(outFile);
+        std::ofstream f(o.outFile);
         f << out.str();
         if (!f)
         {
-            std::cerr << "voxel_maps_benchmark: cannot write " << outFile << std::endl;
+            std::cerr << "voxel_maps_benchmark: cannot write " << o.outFile << std::endl;
             return 1;
         }
     }
