@@ -98,9 +98,9 @@ namespace bgonav
         }
 
         /** \brief Narrow phase of the swept check. FCL's GJK for capsule-box pairs has an absolute
-            tolerance: measured on FCL 0.7.0, segments penetrating a box face by up to ~1e-7 m were
-            reported free. The capsule-box test is therefore done in closed form on the candidate boxes
-            of the manager's AABB tree (sweepHits). */
+            tolerance, so a segment that penetrates a box face very slightly can be reported free. The
+            capsule-box test is therefore done in closed form on the candidate boxes of the manager's AABB
+            tree (sweepHits); docs/design.md gives the size of the tolerance. */
         struct ExactSweep
         {
             Eigen::Vector3d from;
@@ -163,8 +163,8 @@ namespace bgonav
 
         /** \brief Broad and narrow phase of the swept check on the manager's AABB tree. FCL's own traversal
             culls nodes by overlap with the query's AABB, which for a long diagonal segment is a square holding
-            most of the map (measured on a 512 x 512 Moving AI map: the closed-form test ran on most of the
-            boxes of every long motion); culling each node by the segment itself keeps only the boxes along it. */
+            most of the map, so the closed-form test would run on most of the boxes of every long motion;
+            culling each node by the segment itself keeps only the boxes along it. */
         bool sweepHitsTree(const fcl::DynamicAABBTreeCollisionManagerd::DynamicAABBNode *node, const ExactSweep &sweep,
                            const Eigen::Vector3d &inverseAxis, double grow)
         {

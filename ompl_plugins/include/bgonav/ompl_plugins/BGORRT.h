@@ -16,7 +16,8 @@ namespace bgonav
        @par Short description
        BGO-RRT: an RRT whose extension step is attracted toward the goal (thesis §3.2.1, docs/thesis.md §6), followed by
        greedy pruning (§3.2.2), corner tightening (tightenCorners(), an addition: param `tighten`, default on;
-       on the T3 map it brings the median length from 122 to 115 m against a 114.8 m optimum) and a clamped
+       pruning keeps only tree vertices, which lie off the obstacle corners, and tightening pulls the polyline
+       taut around them, docs/design.md) and a clamped
        cubic B-spline (§3.2.3) of the solution. The UAV kinematic
        constraints of §2.4 (docs/thesis.md §9) are enforced on every tree edge.
 

@@ -13,10 +13,10 @@ namespace bgonav
         path between its roots.
 
         A tree's own path from start to goal is one branch of a random tree: its homotopy class is whatever the
-        tree happened to grow, and pruning and corner tightening only shorten it within that class (measured on
-        GPPC's AcrosstheCape: 1.21x the optimum in the median). Joining each explored state to its nearest
-        neighbours and searching that graph picks the shortest route the exploration has seen, often another
-        class, before the local post-processing.
+        tree happened to grow, and pruning and corner tightening only shorten it within that class, which on
+        maps with many routes can stay well above the optimum (docs/design.md). Joining each explored state to
+        its nearest neighbours and searching that graph picks the shortest route the exploration has seen, often
+        another class, before the local post-processing.
 
         Edges are directed, as OMPL's motion validators are: an edge a -> b is checked with
         `si->checkMotion(a, b)` when a path uses it in that direction. Known edges (tree edges, checked while

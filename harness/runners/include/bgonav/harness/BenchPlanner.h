@@ -26,8 +26,8 @@ namespace bgonav
         Progress properties: with recordProgress false (the default of `bgonav bench`) none are exposed, so
         Benchmark starts no collector thread for any planner. With true, the planner's own properties are exposed,
         and a planner that has none gets the constant property "bench run INTEGER", so that every planner pays the
-        same collector-thread overhead (per run, whatever the number of properties; measured in README.md,
-        "Progress properties in bench": about 1.1 ms for sub-millisecond solves, a median 0.02 ms on T3). */
+        same collector-thread overhead (a fixed cost per run, whatever the number of properties; its size is in
+        docs/benchmarking.md). */
     class BenchPlanner : public ompl::base::Planner
     {
     public:
