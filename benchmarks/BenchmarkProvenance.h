@@ -5,9 +5,11 @@
 
 #include <sys/resource.h>
 
+#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -92,5 +94,34 @@ namespace bgonav::benchmark
              << "; " << times << "; load average before " << loadBefore << ", after "
              << loadAverage() << ").";
         return line.str();
+    }
+
+    /** \brief Taken at the top of main(): when the program started and the load average then, for the wall time
+        and the "load average before" of provenanceLine(). */
+    struct RunStart
+    {
+        std::chrono::steady_clock::time_point time{std::chrono::steady_clock::now()};
+        std::string loadBefore{loadAverage()};
+
+        double wallSeconds() const
+        {
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - time).count();
+        }
+
+        /** \brief provenanceLine() for this program's command line, with the wall time \a wall. */
+        std::string provenance(int argc, char **argv, double wall) const
+        {
+            return provenanceLine(commandLine(argc, argv), wall, loadBefore);
+        }
+    };
+
+    /** \brief Writes \a text to \a path; false, after a message naming the program and the file, when it cannot. */
+    inline bool writeText(const std::string &path, const std::string &text, const char *program)
+    {
+        std::ofstream out(path);
+        out << text;
+        if (!out)
+            std::cerr << program << ": cannot write " << path << std::endl;
+        return bool(out);
     }
 }  // namespace bgonav::benchmark

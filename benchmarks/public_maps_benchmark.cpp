@@ -467,8 +467,7 @@ namespace
 
 int main(int argc, char **argv)
 {
-    const auto begin = std::chrono::steady_clock::now();
-    const std::string loadBefore = bgonav::benchmark::loadAverage();
+    const bgonav::benchmark::RunStart start;
     Options o;
     if (const int code = parseOptions(argc, argv, o); code >= 0)
         return code;
@@ -482,20 +481,11 @@ int main(int argc, char **argv)
             runMap(set, o, csv, results);
     const std::string notes = notesText(results, o);
 
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    const std::string header = headerText(
-        bgonav::benchmark::provenanceLine(bgonav::benchmark::commandLine(argc, argv), wall, loadBefore), o);
-    std::cout << header << results.table.str() << notes;
-    if (!o.outFile.empty())
-    {
-        std::ofstream out(o.outFile);
-        out << header << results.table.str() << notes;
-        if (!out)
-        {
-            std::cerr << "public_maps_benchmark: cannot write " << o.outFile << std::endl;
-            return 1;
-        }
-    }
+    const double wall = start.wallSeconds();
+    const std::string text = headerText(start.provenance(argc, argv, wall), o) + results.table.str() + notes;
+    std::cout << text;
+    if (!o.outFile.empty() && !bgonav::benchmark::writeText(o.outFile, text, "public_maps_benchmark"))
+        return 1;
     std::cerr << "done in " << fmt("%.0f", wall) << " s" << std::endl;
     return 0;
 }

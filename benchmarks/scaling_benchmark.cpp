@@ -410,8 +410,7 @@ namespace
 
 int main(int argc, char **argv)
 {
-    const auto begin = std::chrono::steady_clock::now();
-    const std::string loadBefore = bgonav::benchmark::loadAverage();
+    const bgonav::benchmark::RunStart start;
     Options o;
     if (const int code = parseOptions(argc, argv, o); code >= 0)
         return code;
@@ -419,18 +418,12 @@ int main(int argc, char **argv)
     const std::vector<Row> rows = runAll(o);
     const std::vector<Fit> fits = fitGrowth(rows);
 
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     std::ostringstream out;
-    out << bgonav::benchmark::provenanceLine(bgonav::benchmark::commandLine(argc, argv), wall, loadBefore) << "\n\n";
+    out << start.provenance(argc, argv, start.wallSeconds()) << "\n\n";
     writeRows(out, rows, o);
     writeFits(out, fits);
     std::cout << out.str();
-    if (!o.outFile.empty())
-    {
-        std::ofstream file(o.outFile);
-        file << out.str();
-        if (!file)
-            return 1;
-    }
+    if (!o.outFile.empty() && !bgonav::benchmark::writeText(o.outFile, out.str(), "scaling_benchmark"))
+        return 1;
     return 0;
 }

@@ -324,8 +324,7 @@ namespace
 
 int main(int argc, char **argv)
 {
-    const auto begin = std::chrono::steady_clock::now();
-    const std::string loadBefore = bgonav::benchmark::loadAverage();
+    const bgonav::benchmark::RunStart start;
     Options o;
     if (const int code = parseOptions(argc, argv, o); code >= 0)
         return code;
@@ -339,20 +338,10 @@ int main(int argc, char **argv)
              "|---|---|---:|---:|---:|---:|---:|---:|\n";
     for (Set &set : sets)
         runSet(set, o, table, disagreements);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    std::ostringstream out;
-    out << bgonav::benchmark::provenanceLine(bgonav::benchmark::commandLine(argc, argv), wall, loadBefore) << "\n\n"
-        << methodText(o, sets, disagreements) << table.str();
-    std::cout << out.str();
-    if (!o.outFile.empty())
-    {
-        std::ofstream f(o.outFile);
-        f << out.str();
-        if (!f)
-        {
-            std::cerr << "voxel_maps_benchmark: cannot write " << o.outFile << std::endl;
-            return 1;
-        }
-    }
+    const std::string text = start.provenance(argc, argv, start.wallSeconds()) + "\n\n" +
+                             methodText(o, sets, disagreements) + table.str();
+    std::cout << text;
+    if (!o.outFile.empty() && !bgonav::benchmark::writeText(o.outFile, text, "voxel_maps_benchmark"))
+        return 1;
     return 0;
 }
