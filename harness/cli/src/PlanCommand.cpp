@@ -149,7 +149,7 @@ namespace
         if (summary.solved > 0 && !options.svgFile.empty())
             writeSvg(options.svgFile, scenario, request, results[std::size_t(options.svgRun)],
                      std::size_t(options.svgRun));
-        if (!options.htmlFile.empty())
+        if (summary.solved > 0 && !options.htmlFile.empty())
             writeHtml(options.htmlFile, scenario, request, results);
 
         if (summary.solved == 0)

@@ -1,6 +1,6 @@
 # Replica of the PythonRobotics DWA demo (AtsushiSakai/PythonRobotics,
-# PathPlanning/DynamicWindowApproach/dynamic_window_approach.py, main(), circle robot), see
-# shared/references/dwa-anchors.md section 2.2: start (0, 0) heading pi/8, goal (10, 10) reached within
+# PathPlanning/DynamicWindowApproach/dynamic_window_approach.py, main(), circle robot):
+# start (0, 0) heading pi/8, goal (10, 10) reached within
 # 1 m, the demo's 15 point obstacles as 0.02 m boxes, robot radius 1 m, max speed 1 m/s, accel 0.2 m/s^2,
 # yaw rate 40 deg/s, yaw accel 40 deg/s^2, dt 0.1 s, horizon 3 s.
 # Differences from the peer, by design: our velocities are v in [0, v_max] (the peer allows reverse down to

@@ -1,7 +1,7 @@
 # T2 - thesis 3.4, "complex obstacle scenario": BGO-RRT vs A*, RRT, ACO over 50 runs.
 # Given by the thesis: map 50 x 50, start (0, 0), goal (45, 20), extension step mu = 1,
 # attractive coefficient alpha = 1, obstacles inflated by one grid cell.
-# Reconstructed (the thesis prints no layout, see NOTES.md 13): 22 hand-placed boxes of mixed size
+# Reconstructed (the thesis prints no layout, see docs/thesis.md, decision 13): 22 hand-placed boxes of mixed size
 # (2 x 12 walls, 9 x 2 bars, 3 x 3 blocks) spread over the whole map so that the straight line is blocked
 # several times and many routes of different homotopy exist; passages are 1 to 6 m wide after inflation.
 # The goal sits in a pocket open to the north-west and south. The start is on the corner (states on the

@@ -1,7 +1,7 @@
 # T3 - thesis 4.2: RRT, RRT-Connect, BGO-RRT, BGO-RRT-Connect over 50 runs (nodes, length, time, failures).
 # Given by the thesis: map 100 m x 100 m, start (0, 0), goal (85, 30), step size u = 2,
 # attractive coefficient alpha = 2, obstacles inflated by one grid cell.
-# Reconstructed (the thesis prints no layout, see NOTES.md 13): a few large walls, in the style of the
+# Reconstructed (the thesis prints no layout, see docs/thesis.md, decision 13): a few large walls, in the style of the
 # four-rectangle world of references/ompl-fcl-moveit.md 2.5. That world's shortest path (162.5 m) is
 # longer than every median the thesis reports (118.7 m for BGO-RRT-Connect), so the walls here are
 # placed so that the shortest path is shorter than the thesis's best median: the path has to climb over

@@ -1,7 +1,7 @@
 # T4 (thesis 4.5): EA-DWA vs DWA on a 10 m x 10 m map with four moving obstacles.
 # Given by the thesis: map size, start (0,0), goal (10,8), v_max 2 m/s, w_max pi/9 rad/s,
 # linear acceleration 0.2 m/s^2, angular acceleration 5 pi/18 rad/s^2, a1..a4 = 0.05, 0.05, 0.35, 0.15,
-# r1 = 3 m, r2 = 2 m. The thesis gives no layout (NOTES 13). Reconstruction: no static obstacles and four
+# r1 = 3 m, r2 = 2 m. The thesis gives no layout (docs/thesis.md, decision 13). Reconstruction: no static obstacles and four
 # 0.6 m boxes that go back and forth across the straight line start -> goal (y = 0.8 x) at four points
 # along it (x = 2.5, 5, 7, 8.5), alternating vertical and horizontal tracks, at 0.3-0.6 m/s (well below the
 # UAV's 2 m/s, so that braking at 0.2 m/s^2 can still avoid them). Every track keeps clear of the start and

@@ -1,6 +1,6 @@
 # T5 (thesis 4.6): fusion of a global planner with DWA / EA-DWA, static obstacles only.
 # Given by the thesis: 100 m x 100 m, start (0,0), goal (50,90), v_max 6 m/s, w_max pi/4 rad/s,
-# a1..a4 = 0.05, 0.05, 0.35, 0.15, r1 = 5 m, r2 = 2 m. Not given (NOTES 13): the layout, the accelerations,
+# a1..a4 = 0.05, 0.05, 0.35, 0.15, r1 = 5 m, r2 = 2 m. Not given (docs/thesis.md, decision 13): the layout, the accelerations,
 # the UAV size. Reconstruction: the layout is chosen so that the planned paths pass where T6's two movers
 # go back and forth (T6 = this file + the movers):
 #  - a wall along the bottom [8, 0]-[45, 7] and a large block [0, 28]-[55, 80] leave an east-west corridor
