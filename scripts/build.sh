@@ -8,8 +8,16 @@ build="${BGONAV_BUILD_DIR:-$here/build}"
 echo "== installing dependencies (scripts/install-deps.sh)"
 bash "$here/scripts/install-deps.sh"
 
+# ccache (installed by install-deps.sh) makes a rebuild of unchanged sources cheap; paths below the clone's parent
+# folder are hashed relative to it, so two clones of the repository share the cache.
+launcher=()
+if command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$here")}"
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+
 echo "== configuring $build (Release)"
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@"
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "$@"
 
 # The libraries, the tool, the test programs and the benchmarks: what `make help` lists, less its own
 # housekeeping targets and the per-file object targets.
