@@ -69,10 +69,11 @@ namespace
         space->setBounds(bounds);
         auto si = std::make_shared<ob::SpaceInformation>(space);
         si->setStateValidityChecker(
-            [si](const ob::State *state)
+            // The space, not si: a checker holding si would keep it alive for ever (a shared_ptr cycle).
+            [space](const ob::State *state)
             {
                 const auto *se2 = state->as<ob::SE2StateSpace::StateType>();
-                return si->satisfiesBounds(state) && robotFree(se2->getX(), se2->getY(), se2->getYaw());
+                return space->satisfiesBounds(state) && robotFree(se2->getX(), se2->getY(), se2->getYaw());
             });
         si->setStateValidityCheckingResolution(0.01);  // OMPL's default, with its DiscreteMotionValidator
         si->setup();
