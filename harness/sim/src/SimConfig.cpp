@@ -233,14 +233,16 @@ namespace bgonav::harness
         {
             if (!uav.IsMap())
                 throw InputError(file, "uav", "expected a map");
+            // The limits are checked where the controller declares them (dwa::setParameter), here on a scratch
+            // config so that a bad value is an error of the file when it is loaded.
+            dwa::Config scratch;
             for (const char *key : {"radius", "max_speed", "max_yaw_rate", "max_accel", "max_yaw_accel", "brake_decel"})
                 if (uav[key])
                 {
-                    const std::string field = std::string("uav.") + key;
-                    const double value = r.number(uav[key], field);
-                    if (value < 0.0 || (value == 0.0 && std::string(key) != "radius" && std::string(key) != "brake_decel"))
-                        throw InputError(file, field, std::string("expected a limit > 0, got ") + YamlFields::text(uav[key]));
-                    out.uavSettings.emplace_back(key, YamlFields::text(uav[key]));
+                    r.number(uav[key], std::string("uav.") + key);
+                    const LocalSetting setting{key, YamlFields::text(uav[key])};
+                    applySetting(scratch, setting, file, "uav");
+                    out.uavSettings.push_back(setting);
                 }
         }
 
