@@ -20,6 +20,7 @@
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/world/Errors.h"
 #include "bgonav/world/Scenario.h"
+#include "RunStatistics.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -33,15 +34,6 @@ namespace
             return false;
         value = unsigned(std::stoul(text));
         return true;
-    }
-
-    double median(std::vector<double> values)
-    {
-        if (values.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(values.begin(), values.end());
-        const std::size_t n = values.size();
-        return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
     }
 
     double numberAt(const ot::Benchmark::RunProperties &run, const std::string &key)
@@ -277,9 +269,9 @@ std::vector<bgonav::BenchPlannerSummary> bgonav::runBench(const BenchRequest &re
             if (request.simplify)
                 simplified.push_back(numberAt(run, "simplified solution length REAL"));
         }
-        summary.medianTime = median(times);
-        summary.medianLength = median(lengths);
-        summary.medianSimplifiedLength = median(simplified);
+        summary.medianTime = detail::medianOrNaN(times);
+        summary.medianLength = detail::medianOrNaN(lengths);
+        summary.medianSimplifiedLength = detail::medianOrNaN(simplified);
         summary.lengths = lengths;
         summaries.push_back(summary);
     }

@@ -19,6 +19,7 @@
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
 #include "bgonav/world/Errors.h"
+#include "RunStatistics.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -46,15 +47,6 @@ namespace
             return all;
         }();
         return names;
-    }
-
-    double median(std::vector<double> values)
-    {
-        if (values.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(values.begin(), values.end());
-        const std::size_t n = values.size();
-        return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
     }
 
     double mean(const std::vector<double> &values)
@@ -213,13 +205,13 @@ bgonav::PlanSummary bgonav::summarize(const std::vector<PlanResult> &results)
         vertices.push_back(double(r.vertices));
         turns.push_back(r.turnDegrees);
     }
-    summary.medianTime = median(times);
+    summary.medianTime = detail::medianOrNaN(times);
     summary.meanTime = mean(times);
-    summary.medianLength = median(lengths);
+    summary.medianLength = detail::medianOrNaN(lengths);
     summary.meanLength = mean(lengths);
-    summary.medianVertices = median(vertices);
+    summary.medianVertices = detail::medianOrNaN(vertices);
     summary.meanVertices = mean(vertices);
-    summary.medianTurnDegrees = median(turns);
+    summary.medianTurnDegrees = detail::medianOrNaN(turns);
     summary.meanTurnDegrees = mean(turns);
     return summary;
 }
