@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <limits>
 #include <cmath>
-#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -237,6 +236,12 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
     ChordCache cache(si, options.clearanceMargin);
     std::vector<int> multiplicity(n, 1);
     std::vector<ob::State *> samples;
+    // Per-round buffers, declared once so that later rounds reuse their memory.
+    std::vector<Eigen::Vector3d> ctrl, pos, spanPos;
+    std::vector<std::size_t> origin;
+    std::vector<double> param, spanParam;
+    std::vector<int> spanOfSample;
+    std::vector<char> straightSpan;
     for (unsigned int round = 0; round < options.maxRepairRounds; ++round)
     {
         if (ptc)
@@ -245,8 +250,8 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
         if (times && round > 0)
             ++times->repairRounds;
         StageTimer timer(times ? (round == 0 ? &times->spline : &times->repair) : nullptr);
-        std::vector<Eigen::Vector3d> ctrl;
-        std::vector<std::size_t> origin;
+        ctrl.clear();
+        origin.clear();
         for (std::size_t i = 0; i < n; ++i)
             for (int m = 0; m < multiplicity[i]; ++m)
             {
@@ -261,10 +266,10 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
         // Every span is sampled including both of its ends, so that points the curve interpolates (triple
         // control points sit at span ends) are samples and no chord cuts a polyline corner. A curved span gets
         // at least two pieces, a straight one (e.g. next to a triple control point) one.
-        std::vector<Eigen::Vector3d> pos;
-        std::vector<double> param;
-        std::vector<int> spanOfSample;
-        std::vector<char> straightSpan(static_cast<std::size_t>(spans), 0);
+        pos.clear();
+        param.clear();
+        spanOfSample.clear();
+        straightSpan.assign(static_cast<std::size_t>(spans), 0);
         for (int k = 0; k < spans; ++k)
         {
             const Span span(ctrl, knots, degree, k);
@@ -276,8 +281,8 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
                 param.push_back(0.);
                 spanOfSample.push_back(0);
             }
-            std::vector<Eigen::Vector3d> spanPos;
-            std::vector<double> spanParam;
+            spanPos.clear();
+            spanParam.clear();
             if (straightSpan[static_cast<std::size_t>(k)])
                 subdivide(span, 0., c0, 1., c1, tol, 0, spanPos, spanParam);
             else
@@ -296,12 +301,22 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
             }
         }
         if (pos.size() < 2)
+        {
+            freeStates(si, samples);
             return false;
+        }
 
-        freeStates(si, samples);
+        // The states of the last round are reused (the chord cache keys on their contents, not on them).
+        while (samples.size() > pos.size())
+        {
+            si->freeState(samples.back());
+            samples.pop_back();
+        }
+        while (samples.size() < pos.size())
+            samples.push_back(si->allocState());
         for (std::size_t i = 0; i < pos.size(); ++i)
         {
-            ob::State *st = si->allocState();
+            ob::State *st = samples[i];
             if (i == 0)
                 si->copyState(st, input.front());
             else if (i + 1 == pos.size())
@@ -313,13 +328,13 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
                 si->getStateSpace()->interpolate(input[j], input[j + 1], t - static_cast<double>(j), st);
                 access.set(st, pos[i]);
             }
-            samples.push_back(st);
         }
         pos.front() = vertex.front();
         pos.back() = vertex.back();
 
         timer.switchTo(times ? (round == 0 ? &times->splineValidity : &times->repair) : nullptr);
-        std::set<int> badSpans;
+        std::vector<char> badSpan(static_cast<std::size_t>(spans), 0);
+        bool anyBad = false;
         for (std::size_t i = 0; i + 1 < samples.size(); ++i)
         {
             if (ptc)
@@ -335,11 +350,12 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
                                        straightSpan[static_cast<std::size_t>(spanOfSample[i + 1])] != 0);
             if (!ok)
             {
-                badSpans.insert(spanOfSample[i + 1]);
-                badSpans.insert(spanOfSample[i]);
+                badSpan[static_cast<std::size_t>(spanOfSample[i + 1])] = 1;
+                badSpan[static_cast<std::size_t>(spanOfSample[i])] = 1;
+                anyBad = true;
             }
         }
-        if (badSpans.empty())
+        if (!anyBad)
         {
             std::vector<ob::State *> &states = path.getStates();
             for (auto *s : states)
@@ -348,8 +364,8 @@ bool bgonav::clampedBSplineSmooth(og::PathGeometric &path, const KinematicConstr
             return true;
         }
         bool changed = false;
-        for (int k : badSpans)
-            for (int j = 0; j <= degree; ++j)
+        for (int k = 0; k < spans; ++k)
+            for (int j = 0; j <= degree && badSpan[static_cast<std::size_t>(k)]; ++j)
             {
                 const std::size_t v = origin[k + j];
                 if (v > 0 && v + 1 < n && multiplicity[v] < 3)
