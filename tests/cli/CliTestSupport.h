@@ -21,6 +21,16 @@ namespace cli_test
     using tool_test::ToolRun;
     using tool_test::writeText;
 
+    /** A 40 x 40 m scenario with one wall between start and goal: every planner solves it quickly. */
+    inline const char *const kValidScenario = R"(bounds: [0, 0, 40, 40]
+uav: {radius: 0.5}
+inflation: 1.0
+start: [2, 2]
+goal: [35, 35]
+boxes:
+  - [10, 0, 14, 30]
+)";
+
     /** The goal (40, 40) sits in a closed room: no planner finds a path, every run ends at its time limit. */
     inline const char *const kEnclosedGoalScenario = R"(bounds: [0, 0, 50, 50]
 start: [5, 5]

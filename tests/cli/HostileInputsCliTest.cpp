@@ -14,16 +14,6 @@ using cli_test::ScratchDir;
 
 namespace
 {
-    const char *kScenario = R"(bounds: [0, 0, 40, 40]
-uav: {radius: 0.5}
-inflation: 1.0
-start: [2, 2]
-goal: [35, 35]
-boxes:
-  - [10, 0, 14, 30]
-)";
-
-
 #if defined(__SANITIZE_ADDRESS__)
     constexpr bool kAddressSanitizer = true;
 #elif defined(__has_feature)
@@ -70,7 +60,7 @@ TEST(HostileCli, AnOctoMapOfInnerNodesIsAnErrorNotACrash)
 TEST(HostileCli, SeedsAndTimeLimitsThatWouldOverflowAreRefused)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("s.yaml"), kScenario);
+    cli_test::writeText(dir.file("s.yaml"), cli_test::kValidScenario);
     for (const std::string command : {"plan", "sim"})
     {
         SCOPED_TRACE(command);
@@ -88,10 +78,10 @@ TEST(HostileCli, SeedsAndTimeLimitsThatWouldOverflowAreRefused)
 TEST(HostileCli, HugePlannerParametersAndMoverSpeedsAreErrors)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("s.yaml"), kScenario);
+    cli_test::writeText(dir.file("s.yaml"), cli_test::kValidScenario);
     expectOneLineError(runCapped(dir, "plan s.yaml --param graph_neighbors=4000000000"),
                        {"graph_neighbors", "at most 100000"});
-    cli_test::writeText(dir.file("fast.yaml"), std::string(kScenario) +
+    cli_test::writeText(dir.file("fast.yaml"), std::string(cli_test::kValidScenario) +
                                                    "dynamic_obstacles:\n  - {size: [1, 1], from: [20, 30], to: [20, "
                                                    "36], speed: 1e300}\n");
     expectOneLineError(runCapped(dir, "sim fast.yaml"), {"fast.yaml: dynamic_obstacles[0].speed"});
@@ -108,7 +98,7 @@ TEST(HostileCli, HugePlannerParametersAndMoverSpeedsAreErrors)
 TEST(HostileCli, OutputsOntoInputsAreRefusedBeforeAnyWork)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("s.yaml"), kScenario);
+    cli_test::writeText(dir.file("s.yaml"), cli_test::kValidScenario);
     cli_test::writeText(dir.file("m.map"), "type octile\nheight 4\nwidth 4\nmap\n....\n....\n....\n....\n");
     cli_test::writeText(dir.file("m.yaml"), "map: {movingai: m.map}\nuav: {radius: 0.1}\ninflation: 0.1\n"
                                             "start: [0.5, 0.5]\ngoal: [3.5, 3.5]\n");
@@ -155,7 +145,7 @@ TEST(HostileCli, AFailedPlanLeavesExistingOutputsByteIdentical)
     EXPECT_EQ(cli_test::readText(dir.file("out.svg")), before);
     EXPECT_EQ(cli_test::readText(dir.file("out.html")), before);
     // A successful run replaces them, and leaves no temporary file beside them.
-    cli_test::writeText(dir.file("s.yaml"), kScenario);
+    cli_test::writeText(dir.file("s.yaml"), cli_test::kValidScenario);
     const auto ok = runCapped(dir, "plan s.yaml -q --json out.json");
     EXPECT_EQ(ok.exitCode, 0) << ok.err;
     EXPECT_NE(cli_test::readText(dir.file("out.json")), before);
@@ -166,9 +156,9 @@ TEST(HostileCli, AFailedPlanLeavesExistingOutputsByteIdentical)
 TEST(HostileCli, DuplicateKeysAndDeepNestingAreErrors)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("dup.yaml"), std::string(kScenario) + "start: [3, 3]\n");
+    cli_test::writeText(dir.file("dup.yaml"), std::string(cli_test::kValidScenario) + "start: [3, 3]\n");
     expectOneLineError(runCapped(dir, "plan dup.yaml"), {"dup.yaml: start: duplicate key (line 8)"});
-    cli_test::writeText(dir.file("simdup.yaml"), std::string(kScenario) + "sim: {dt: 0.1, dt: 0.2}\n");
+    cli_test::writeText(dir.file("simdup.yaml"), std::string(cli_test::kValidScenario) + "sim: {dt: 0.1, dt: 0.2}\n");
     expectOneLineError(runCapped(dir, "sim simdup.yaml"), {"simdup.yaml: sim.dt: duplicate key"});
     cli_test::writeText(dir.file("deep.yaml"), "a: " + std::string(100000, '['));
     expectOneLineError(runCapped(dir, "plan deep.yaml"), {"deep.yaml: line 1: malformed YAML: nested too deeply"});

@@ -15,15 +15,6 @@ using cli_test::ScratchDir;
 
 namespace
 {
-    const char *kValidScenario = R"(bounds: [0, 0, 40, 40]
-uav: {radius: 0.5}
-inflation: 1.0
-start: [2, 2]
-goal: [35, 35]
-boxes:
-  - [10, 0, 14, 30]
-)";
-
     std::string replaced(std::string text, const std::string &from, const std::string &to)
     {
         const auto at = text.find(from);
@@ -39,7 +30,7 @@ boxes:
 TEST(PlanErrors, TheValidBaseScenarioPlans)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    cli_test::writeText(dir.file("ok.yaml"), cli_test::kValidScenario);
     const auto run = runTool(dir, "plan ok.yaml -q");
     EXPECT_EQ(run.exitCode, 0) << run.err;
     EXPECT_TRUE(run.err.empty()) << run.err;
@@ -61,35 +52,35 @@ TEST(PlanErrors, MalformedYaml)
 TEST(PlanErrors, NegativeRadius)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("negative.yaml"), replaced(kValidScenario, "radius: 0.5", "radius: -1"));
+    cli_test::writeText(dir.file("negative.yaml"), replaced(cli_test::kValidScenario, "radius: 0.5", "radius: -1"));
     expectOneLineError(runTool(dir, "plan negative.yaml"), {"negative.yaml", "radius"});
 }
 
 TEST(PlanErrors, StartInsideAnObstacle)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("start_inside.yaml"), replaced(kValidScenario, "start: [2, 2]", "start: [12, 5]"));
+    cli_test::writeText(dir.file("start_inside.yaml"), replaced(cli_test::kValidScenario, "start: [2, 2]", "start: [12, 5]"));
     expectOneLineError(runTool(dir, "plan start_inside.yaml"), {"start_inside.yaml", "start"});
 }
 
 TEST(PlanErrors, UnknownPlanner)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    cli_test::writeText(dir.file("ok.yaml"), cli_test::kValidScenario);
     expectOneLineError(runTool(dir, "plan ok.yaml --planner no-such-planner"), {"planner", "no-such-planner"});
 }
 
 TEST(PlanErrors, UnknownParamKey)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    cli_test::writeText(dir.file("ok.yaml"), cli_test::kValidScenario);
     expectOneLineError(runTool(dir, "plan ok.yaml --param no_such_key=1"), {"--param", "no_such_key"});
 }
 
 TEST(PlanErrors, RefusedParamValues)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    cli_test::writeText(dir.file("ok.yaml"), cli_test::kValidScenario);
     expectOneLineError(runTool(dir, "plan ok.yaml --param range=fast"), {"--param range", "fast"});
     expectOneLineError(runTool(dir, "plan ok.yaml --planner bgo-rrt --param range=-2"), {"--param range", "-2"});
     expectOneLineError(runTool(dir, "plan ok.yaml --param range"), {"--param", "key=value"});
@@ -98,7 +89,7 @@ TEST(PlanErrors, RefusedParamValues)
 TEST(PlanErrors, RefusedValueInTheScenarioPlannerBlockNamesFileAndField)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("block.yaml"), std::string(kValidScenario) + "planner: {range: -3}\n");
+    cli_test::writeText(dir.file("block.yaml"), std::string(cli_test::kValidScenario) + "planner: {range: -3}\n");
     expectOneLineError(runTool(dir, "plan block.yaml --planner bgo-rrt"), {"block.yaml", "planner.range"});
 }
 
@@ -106,7 +97,7 @@ TEST(PlanErrors, UsageErrorsExitWithTwo)
 {
     ScratchDir dir;
     expectOneLineError(runTool(dir, "plan"), {"scenario"}, 2);
-    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    cli_test::writeText(dir.file("ok.yaml"), cli_test::kValidScenario);
     expectOneLineError(runTool(dir, "plan ok.yaml --no-such-option"), {"--no-such-option"}, 2);
     expectOneLineError(runTool(dir, "plan ok.yaml --runs 0"), {"runs"}, 2);
 }
@@ -130,14 +121,14 @@ TEST(PlanErrors, UnreachableGoalReportsNoPathWithinTheTimeLimitAndWritesNoJson)
 TEST(PlanErrors, UnwritableOutputFile)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    cli_test::writeText(dir.file("ok.yaml"), cli_test::kValidScenario);
     expectOneLineError(runTool(dir, "plan ok.yaml -q --json /nonexistent_dir/out.json"), {"/nonexistent_dir/out.json"});
 }
 
 TEST(PlanErrors, ATimeLimitThatIsNoPositiveFiniteNumberNamesTheOption)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("ok.yaml"), kValidScenario);
+    cli_test::writeText(dir.file("ok.yaml"), cli_test::kValidScenario);
     for (const char *value : {"-1", "0", "nan", "inf"})
         expectOneLineError(runTool(dir, std::string("plan ok.yaml --time-limit ") + value),
                            {"--time-limit", "must be a positive number of seconds (finite)"});
@@ -146,8 +137,8 @@ TEST(PlanErrors, ATimeLimitThatIsNoPositiveFiniteNumberNamesTheOption)
 TEST(PlanErrors, AMisspeltScenarioKeyNamesTheKeyAndTheClosestKnownOne)
 {
     ScratchDir dir;
-    cli_test::writeText(dir.file("typo.yaml"), replaced(kValidScenario, "inflation: 1.0", "inflaton: 1.0"));
+    cli_test::writeText(dir.file("typo.yaml"), replaced(cli_test::kValidScenario, "inflation: 1.0", "inflaton: 1.0"));
     expectOneLineError(runTool(dir, "plan typo.yaml"), {"typo.yaml", "inflaton", "did you mean 'inflation'?"});
-    cli_test::writeText(dir.file("param.yaml"), std::string(kValidScenario) + "planner: {rnage: 2}\n");
+    cli_test::writeText(dir.file("param.yaml"), std::string(cli_test::kValidScenario) + "planner: {rnage: 2}\n");
     expectOneLineError(runTool(dir, "plan param.yaml"), {"param.yaml", "planner.rnage", "no planner has"});
 }
