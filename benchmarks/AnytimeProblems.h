@@ -20,6 +20,7 @@
 #include "bgonav/harness/OmplPathAdapter.h"
 #include "bgonav/harness/PlanRunner.h"
 #include "bgonav/world/OccupancyGrid.h"
+#include "bgonav/world/ProblemFiles.h"
 #include "bgonav/world/Scenario.h"
 #include "bgonav/world/VisibilityGraph.h"
 #include "bgonav/world/VoxelGrid.h"
@@ -104,32 +105,15 @@ namespace anytime
         return p;
     }
 
-    struct ScenLine
+    inline std::vector<bgonav::GridProblem> largestBucket(const std::string &file, std::size_t count,
+                                                          std::size_t skip = 0)
     {
-        int bucket{0}, sx{0}, sy{0}, gx{0}, gy{0};
-        double optimum{0.};
-    };
-
-    inline std::vector<ScenLine> largestBucket(const std::string &file, std::size_t count, std::size_t skip = 0)
-    {
-        std::ifstream in(file);
-        if (!in)
-            throw std::runtime_error("cannot open " + file);
-        std::vector<ScenLine> lines;
-        for (std::string line; std::getline(in, line);)
-        {
-            std::istringstream fields(line);
-            ScenLine s;
-            std::string map;
-            int w = 0, h = 0;
-            if (fields >> s.bucket >> map >> w >> h >> s.sx >> s.sy >> s.gx >> s.gy >> s.optimum)
-                lines.push_back(s);
-        }
+        const std::vector<bgonav::GridProblem> lines = bgonav::loadMovingAiProblems(file);
         if (lines.empty())
             throw std::runtime_error("no problems in " + file);
         const int top =
             std::max_element(lines.begin(), lines.end(), [](auto &a, auto &b) { return a.bucket < b.bucket; })->bucket;
-        std::vector<ScenLine> picked;
+        std::vector<bgonav::GridProblem> picked;
         std::size_t seen = 0;
         for (const auto &s : lines)
             if (s.bucket == top && seen++ >= skip && picked.size() < count)
@@ -149,11 +133,11 @@ namespace anytime
         const bgonav::Scenario scenario = bgonav::benchmark::gridScenario(grid, "movingai/" + mapFile);
         auto world = worldOf(scenario);
         std::vector<Problem> problems;
-        for (const ScenLine &s : largestBucket(dir + scenFile, count, skip))
+        for (const bgonav::GridProblem &s : largestBucket(dir + scenFile, count, skip))
         {
             Problem p;
             std::ostringstream name;
-            name << label << " bucket " << s.bucket << " (" << s.sx << "," << s.sy << ")->(" << s.gx << "," << s.gy
+            name << label << " bucket " << s.bucket << " (" << s.start.x() << "," << s.start.y() << ")->(" << s.goal.x() << "," << s.goal.y()
                  << "), " << grid.width << "x" << grid.height << ", " << scenario.boxes.size() << " boxes";
             p.label = name.str();
             p.scenario = scenario;
@@ -162,24 +146,24 @@ namespace anytime
             if (anyAngle)
             {
                 // GPPC any-angle problems join cell corners: corner (x, y) of Moving AI is (x, H - y) here.
-                p.start = {double(s.sx), double(grid.height - s.sy), 0.};
-                p.goal = {double(s.gx), double(grid.height - s.gy), 0.};
+                p.start = {double(s.start.x()), double(grid.height - s.start.y()), 0.};
+                p.goal = {double(s.goal.x()), double(grid.height - s.goal.y()), 0.};
                 p.references.push_back(
                     {lengthText("GPPC any-angle optimum (corner to corner; that model lets paths touch blocked cells, "
                                 "the 1 mm radius here forbids it, which adds well under 1 mm per corner):",
-                                s.optimum),
-                     s.optimum, true, true});
+                                s.optimalLength),
+                     s.optimalLength, true, true});
                 problems.push_back(p);
                 continue;
             }
-            const Eigen::Vector2d a = bgonav::movingAiCellCenter(grid, s.sx, s.sy);
-            const Eigen::Vector2d b = bgonav::movingAiCellCenter(grid, s.gx, s.gy);
+            const Eigen::Vector2d a = bgonav::movingAiCellCenter(grid, s.start.x(), s.start.y());
+            const Eigen::Vector2d b = bgonav::movingAiCellCenter(grid, s.goal.x(), s.goal.y());
             p.start = {a.x(), a.y(), 0.};
             p.goal = {b.x(), b.y(), 0.};
             if (visibility)
                 addVisibilityReferences(p, false);
-            p.references.push_back({lengthText("octile optimum (8-connected cell centres; upper bound):", s.optimum),
-                                    s.optimum, true, false});
+            p.references.push_back({lengthText("octile optimum (8-connected cell centres; upper bound):", s.optimalLength),
+                                    s.optimalLength, true, false});
             problems.push_back(p);
         }
         return problems;

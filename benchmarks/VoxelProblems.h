@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "bgonav/world/ProblemFiles.h"
 #include "bgonav/world/VoxelGrid.h"
 
 namespace bgonav::benchmark
@@ -25,20 +26,12 @@ namespace bgonav::benchmark
         26-connected optimum times the voxel size. */
     inline std::vector<VoxelQuery> readWarframeScenarios(const std::string &file, const VoxelGrid &grid)
     {
-        std::ifstream in(file);
-        std::string line;
-        std::getline(in, line);  // version 1
-        std::getline(in, line);  // map name
+        const std::vector<VoxelProblem> problems = loadWarframeProblems(file);
+        requireProblemsInVoxels(problems, grid, file);
         std::vector<VoxelQuery> out;
-        while (std::getline(in, line))
-        {
-            std::istringstream ls(line);
-            int v[6];
-            double optimum = 0.0, ratio = 0.0;
-            if (ls >> v[0] >> v[1] >> v[2] >> v[3] >> v[4] >> v[5] >> optimum >> ratio)
-                out.push_back({grid.voxelCenter(v[0], v[1], v[2]), grid.voxelCenter(v[3], v[4], v[5]),
-                               optimum * grid.resolution});
-        }
+        for (const VoxelProblem &p : problems)
+            out.push_back({grid.voxelCenter(p.start.x(), p.start.y(), p.start.z()),
+                           grid.voxelCenter(p.goal.x(), p.goal.y(), p.goal.z()), p.optimalLength * grid.resolution});
         return out;
     }
 

@@ -51,6 +51,7 @@
 #include "bgonav/ompl_plugins/PlannerRegistry.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
 #include "bgonav/world/OccupancyGrid.h"
+#include "bgonav/world/ProblemFiles.h"
 #include "bgonav/world/Scenario.h"
 
 namespace ob = ompl::base;
@@ -62,12 +63,7 @@ namespace
     using bgonav::benchmark::fmt;
     using bgonav::benchmark::splitList;
 
-    struct Problem
-    {
-        int bucket{0};
-        int sx{0}, sy{0}, gx{0}, gy{0};
-        double optimum{0.0};
-    };
+    using Problem = bgonav::GridProblem;
 
     /** Paths shorter than the octile optimum by more than this (m) are counted: bg512's optima have 2 decimals. */
     constexpr double kOptimumRounding = 0.01;
@@ -96,27 +92,6 @@ namespace
         {"maze-32-32-2", "mapf/maze-32-32-2.map", "mapf/maze-32-32-2-random-1.scen", "octile"},
         {"room-32-32-4", "mapf/room-32-32-4.map", "mapf/room-32-32-4-random-1.scen", "octile"},
     };
-
-    std::vector<Problem> readScenario(const std::string &file)
-    {
-        std::ifstream in(file);
-        if (!in)
-            throw std::runtime_error("cannot open " + file);
-        std::vector<Problem> problems;
-        std::string line;
-        while (std::getline(in, line))
-        {
-            if (line.rfind("version", 0) == 0 || line.find_first_not_of(" \t\r") == std::string::npos)
-                continue;
-            std::istringstream fields(line);
-            Problem p;
-            std::string map;
-            int w = 0, h = 0;
-            if (fields >> p.bucket >> map >> w >> h >> p.sx >> p.sy >> p.gx >> p.gy >> p.optimum)
-                problems.push_back(p);
-        }
-        return problems;
-    }
 
     /** count problems evenly spread over the problems sorted by bucket (stable; bg512's file is not sorted), the
         smallest and the largest bucket included. */
@@ -370,19 +345,19 @@ namespace
         for (std::size_t k = 0; k < problems.size(); ++k, progress.advance())
         {
             const Problem &p = problems[k];
-            const Eigen::Vector2d s = bgonav::movingAiCellCenter(grid, p.sx, p.sy);
-            const Eigen::Vector2d g = bgonav::movingAiCellCenter(grid, p.gx, p.gy);
+            const Eigen::Vector2d s = bgonav::movingAiCellCenter(grid, p.start.x(), p.start.y());
+            const Eigen::Vector2d g = bgonav::movingAiCellCenter(grid, p.goal.x(), p.goal.y());
             const Query q = runQuery(scenario, world, grid, {s.x(), s.y(), 0.0}, {g.x(), g.y(), 0.0}, planner, limit,
                                      o.seed + std::uint32_t(k), simplify);
             results.checkerDisagreements += q.checkersDisagree ? 1 : 0;
-            raw.add(q, q.valid, q.seconds, q.length, p.optimum, o.timeLimit);
+            raw.add(q, q.valid, q.seconds, q.length, p.optimalLength, o.timeLimit);
             if (simplify)
-                simplified.add(q, q.simplifiedValid, q.seconds + q.simplifySeconds, q.simplifiedLength, p.optimum,
+                simplified.add(q, q.simplifiedValid, q.seconds + q.simplifySeconds, q.simplifiedLength, p.optimalLength,
                                o.timeLimit);
             if (csv.is_open())
                 csv << '"' << set.label << "\"," << k << ',' << p.bucket << ',' << planner << ','
                     << q.status.asString() << ',' << q.solved << ',' << q.valid << ',' << q.seconds << ','
-                    << q.length << ',' << p.optimum << ',' << q.simplifySeconds << ',' << q.simplifiedLength << ','
+                    << q.length << ',' << p.optimalLength << ',' << q.simplifySeconds << ',' << q.simplifiedLength << ','
                     << q.simplifiedValid << std::endl;
         }
         std::vector<std::pair<std::string, const Tally *>> rows{{planner, &raw}};
@@ -409,7 +384,11 @@ namespace
         const bgonav::OccupancyGrid grid = bgonav::loadMovingAiMap(dataDir + set.mapFile, 1.0);
         const bgonav::Scenario scenario = bgonav::benchmark::gridScenario(grid, set.mapFile);
         auto world = std::make_shared<const bgonav::World>(scenario.makeWorld());
-        const std::vector<Problem> problems = spread(readScenario(dataDir + set.scenFile), o.problemsPerMap);
+        std::vector<Problem> all = bgonav::loadMovingAiProblems(dataDir + set.scenFile);
+        bgonav::requireProblemsOnGrid(all, grid, dataDir + set.scenFile,
+                                      set.reference == "octile" ? bgonav::GridPoints::CellCentres
+                                                                : bgonav::GridPoints::CellCorners);
+        const std::vector<Problem> problems = spread(std::move(all), o.problemsPerMap);
         const std::string size = std::to_string(grid.width) + "x" + std::to_string(grid.height);
         std::cerr << set.label << ": " << size << ", " << scenario.boxes.size() << " boxes, " << problems.size()
                   << " problems (buckets " << problems.front().bucket << ".." << problems.back().bucket << ")"

@@ -16,6 +16,7 @@
 
 #include "bgonav/world/Errors.h"
 #include "bgonav/world/OccupancyGrid.h"
+#include "bgonav/world/ProblemFiles.h"
 #include "bgonav/world/Scenario.h"
 #include "bgonav/world/VoxelGrid.h"
 
@@ -102,6 +103,29 @@ namespace bgonav::fuzz
         InputLimits limits;
         limits.maxCells = 1e5;
         return refusedOnlyWithInputError([&] { mergeOccupiedVoxels(loadOctoMap(file, limits)); });
+    }
+
+    /** \brief A Moving AI problem file (`.scen`), checked against a small map as a benchmark would, both as cell
+        centres and as any-angle corners. */
+    inline int movingAiProblems(const std::uint8_t *data, std::size_t size)
+    {
+        static const OccupancyGrid grid = loadMovingAiMap(
+            writeScratch("p.map", "type octile\nheight 4\nwidth 4\nmap\n....\n.@@.\n....\n....\n"), 1.0);
+        const std::string file = writeScratch("m.scen", std::string(reinterpret_cast<const char *>(data), size));
+        return refusedOnlyWithInputError([&] {
+            const std::vector<GridProblem> problems = loadMovingAiProblems(file);
+            requireProblemsOnGrid(problems, grid, file, GridPoints::CellCorners);
+            requireProblemsOnGrid(problems, grid, file, GridPoints::CellCentres);
+        });
+    }
+
+    /** \brief A Moving AI voxel problem file (`.3dscen`), checked against a small voxel map. */
+    inline int warframeProblems(const std::uint8_t *data, std::size_t size)
+    {
+        static const VoxelGrid grid = loadWarframeMap(writeScratch("p.3dmap", "voxel 4 4 4\n1 1 1\n2 2 2\n"), 1.0);
+        const std::string file = writeScratch("m.3dscen", std::string(reinterpret_cast<const char *>(data), size));
+        return refusedOnlyWithInputError(
+            [&] { requireProblemsInVoxels(loadWarframeProblems(file), grid, file); });
     }
 
 }  // namespace bgonav::fuzz

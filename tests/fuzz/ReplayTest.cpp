@@ -23,7 +23,9 @@ namespace
         static const std::map<std::string, Entry> all{
             {"scenario", bgonav::fuzz::scenario},       {"rosMap", bgonav::fuzz::rosMap},
             {"movingAiMap", bgonav::fuzz::movingAiMap}, {"warframeMap", bgonav::fuzz::warframeMap},
-            {"octoMap", bgonav::fuzz::octoMap},         {"simSections", bgonav::fuzz::simSections}};
+            {"octoMap", bgonav::fuzz::octoMap},         {"simSections", bgonav::fuzz::simSections},
+            {"movingAiProblems", bgonav::fuzz::movingAiProblems},
+            {"warframeProblems", bgonav::fuzz::warframeProblems}};
         return all;
     }
 
