@@ -187,92 +187,107 @@ namespace
         double maxTime{0.};
     };
 
+    /** A planner of one configuration with its own problem definition, set up once and cleared before each run. */
+    struct Slot
+    {
+        ob::PlannerPtr planner;
+        ob::ProblemDefinitionPtr pdef;
+    };
+
+    Slot makeSlot(const Problem &problem, const Config &config, const ob::SpaceInformationPtr &si)
+    {
+        auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+        ob::ScopedState<> s(si), g(si);
+        s[0] = problem.start.x();
+        s[1] = problem.start.y();
+        g[0] = problem.goal.x();
+        g[1] = problem.goal.y();
+        pdef->setStartAndGoalStates(s, g);
+        auto planner = bgonav::allocatePlanner(config.planner, si);
+        for (const auto &[k, v] : config.params)
+            if (!planner->params().setParam(k, v))
+                std::printf("  (%s: param %s=%s refused)\n", config.label.c_str(), k.c_str(), v.c_str());
+        planner->setProblemDefinition(pdef);
+        planner->setup();
+        return {planner, pdef};
+    }
+
+    /** One solve (and simplifyMax where the configuration asks for it), added to row. */
+    void runOnce(const Problem &problem, const Config &config, const Slot &slot, const Space &space,
+                 og::PathSimplifier &simplifier, Row &row)
+    {
+        const ob::SpaceInformationPtr &si = space.si;
+        slot.planner->clear();
+        slot.pdef->clearSolutionPaths();
+        const unsigned long checksBefore = space.counter->calls;
+        const auto t0 = std::chrono::steady_clock::now();
+        const ob::PlannerStatus status = slot.planner->solve(problem.timeLimit);
+        og::PathGeometric path(si);
+        const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+        if (exact)
+        {
+            path = *slot.pdef->getSolutionPath()->as<og::PathGeometric>();
+            if (config.simplify)
+                simplifier.simplifyMax(path);
+        }
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        row.checks.push_back(static_cast<double>(space.counter->calls - checksBefore));
+        ob::PlannerData data(si);
+        slot.planner->getPlannerData(data);
+        row.vertices.push_back(data.numVertices());
+        row.times.push_back(ms);
+        row.maxTime = std::max(row.maxTime, ms);
+        if (!exact)
+            return;
+        ++row.success;
+        row.lengths.push_back(path.length());
+        if (!pathExactlyFree(path, problem))
+            ++row.invalid;
+    }
+
+    void printHeader(const Problem &problem, int runs)
+    {
+        std::printf("\n== %s: start (%.2f, %.2f) goal (%.2f, %.2f), radius %.2f, %d runs (interleaved), limit "
+                    "%.1f s\n   reference: %s\n",
+                    problem.name.c_str(), problem.start.x(), problem.start.y(), problem.goal.x(), problem.goal.y(),
+                    problem.radius, runs, problem.timeLimit, problem.reference.c_str());
+        std::printf("%-40s %9s %9s %10s %8s %9s %8s %7s %7s\n", "planner", "median ms", "max ms", "median len",
+                    "vs ref", "vertices", "checks", "success", "invalid");
+    }
+
+    void printRows(const Problem &problem, const std::vector<Config> &configs, const std::vector<Row> &rows, int runs)
+    {
+        for (std::size_t c = 0; c < configs.size(); ++c)
+        {
+            const Row &row = rows[c];
+            char gap[32] = "-";
+            if (std::isfinite(problem.referenceLength) && !row.lengths.empty())
+                std::snprintf(gap, sizeof gap, "%+.1f%%", 100. * (median(row.lengths) / problem.referenceLength - 1.));
+            std::printf("%-40s %9.3f %9.3f %10.2f %8s %9.0f %8.0f %4d/%-2d %7d\n", configs[c].label.c_str(),
+                        median(row.times), row.maxTime, median(row.lengths), gap, median(row.vertices),
+                        median(row.checks), row.success, runs, row.invalid);
+        }
+    }
+
     /** Runs every configuration `runs` times, interleaved (run r of every configuration before run r + 1), so
         that the machine's load affects all rows alike; returns the rows in the order of configs. */
     std::vector<Row> run(const Problem &problem, const std::vector<Config> &configs, int runs, bool print = true)
     {
         if (print)
-        {
-            std::printf("\n== %s: start (%.2f, %.2f) goal (%.2f, %.2f), radius %.2f, %d runs (interleaved), limit "
-                        "%.1f s\n   reference: %s\n",
-                        problem.name.c_str(), problem.start.x(), problem.start.y(), problem.goal.x(),
-                        problem.goal.y(), problem.radius, runs, problem.timeLimit, problem.reference.c_str());
-            std::printf("%-40s %9s %9s %10s %8s %9s %8s %7s %7s\n", "planner", "median ms", "max ms", "median len",
-                        "vs ref", "vertices", "checks", "success", "invalid");
-        }
+            printHeader(problem, runs);
         const Space space = makeSpace(problem);
-        const ob::SpaceInformationPtr &si = space.si;
-        struct Slot
-        {
-            ob::PlannerPtr planner;
-            ob::ProblemDefinitionPtr pdef;
-        };
         std::vector<Slot> slots;
         for (const auto &config : configs)
-        {
-            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-            ob::ScopedState<> s(si), g(si);
-            s[0] = problem.start.x();
-            s[1] = problem.start.y();
-            g[0] = problem.goal.x();
-            g[1] = problem.goal.y();
-            pdef->setStartAndGoalStates(s, g);
-            auto planner = bgonav::allocatePlanner(config.planner, si);
-            for (const auto &[k, v] : config.params)
-                if (!planner->params().setParam(k, v))
-                    std::printf("  (%s: param %s=%s refused)\n", config.label.c_str(), k.c_str(), v.c_str());
-            planner->setProblemDefinition(pdef);
-            planner->setup();
-            slots.push_back({planner, pdef});
-        }
-        og::PathSimplifier simplifier(si);
+            slots.push_back(makeSlot(problem, config, space.si));
+        og::PathSimplifier simplifier(space.si);
         std::vector<Row> rows(configs.size());
         bgonav::Progress progress(problem.name, std::size_t(runs) * configs.size());
         for (int r = 0; r < runs; ++r)
             for (std::size_t c = 0; c < configs.size(); ++c, progress.advance())
-            {
-                Row &row = rows[c];
-                const Slot &slot = slots[c];
-                slot.planner->clear();
-                slot.pdef->clearSolutionPaths();
-                const unsigned long checksBefore = space.counter->calls;
-                const auto t0 = std::chrono::steady_clock::now();
-                const ob::PlannerStatus status = slot.planner->solve(problem.timeLimit);
-                og::PathGeometric path(si);
-                const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
-                if (exact)
-                {
-                    path = *slot.pdef->getSolutionPath()->as<og::PathGeometric>();
-                    if (configs[c].simplify)
-                        simplifier.simplifyMax(path);
-                }
-                const double ms =
-                    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-                row.checks.push_back(static_cast<double>(space.counter->calls - checksBefore));
-                ob::PlannerData data(si);
-                slot.planner->getPlannerData(data);
-                row.vertices.push_back(data.numVertices());
-                row.times.push_back(ms);
-                row.maxTime = std::max(row.maxTime, ms);
-                if (!exact)
-                    continue;
-                ++row.success;
-                row.lengths.push_back(path.length());
-                if (!pathExactlyFree(path, problem))
-                    ++row.invalid;
-            }
+                runOnce(problem, configs[c], slots[c], space, simplifier, rows[c]);
         progress.finish();
         if (print)
-            for (std::size_t c = 0; c < configs.size(); ++c)
-            {
-                const Row &row = rows[c];
-                char gap[32] = "-";
-                if (std::isfinite(problem.referenceLength) && !row.lengths.empty())
-                    std::snprintf(gap, sizeof gap, "%+.1f%%", 100. * (median(row.lengths) / problem.referenceLength - 1.));
-                std::printf("%-40s %9.3f %9.3f %10.2f %8s %9.0f %8.0f %4d/%-2d %7d\n", configs[c].label.c_str(),
-                            median(row.times), row.maxTime, median(row.lengths), gap, median(row.vertices),
-                            median(row.checks), row.success, runs, row.invalid);
-            }
+            printRows(problem, configs, rows, runs);
         return rows;
     }
 
