@@ -12,6 +12,8 @@
 // usage: forest_first_path_benchmark [--layouts N] [--runs N] [--seed S] [--quick] [--bgo-only] [--param K=V]...
 //   defaults: 24 layouts, 50 runs per layout, layout seeds S .. S+N-1 (S = 1). --quick: 4 layouts, 10 runs.
 //   --bgo-only skips RRTConnect (for profiling BGO alone); --param sets a BGO-RRT-Connect parameter.
+//   --breakdown: after each timed run, the returned path's homotopy class against the reference's and its converged
+//   local optimum (ForestHomotopy.h), to split the excess length into slack within the class and the class.
 
 #include <chrono>
 #include <cstdio>
@@ -30,6 +32,7 @@
 #include <ompl/util/Console.h>
 
 #include "BenchmarkStats.h"
+#include "ForestHomotopy.h"
 #include "bgonav/harness/BenchSetup.h"
 #include "bgonav/ompl_plugins/BGORRTConnect.h"
 #include "bgonav/ompl_plugins/WorldValidity.h"
@@ -52,6 +55,7 @@ namespace
         std::shared_ptr<const bgonav::World> world;
         Eigen::Vector3d start, goal;
         double reference{0.};
+        bgonav::benchmark::HomotopyWord referenceWord;  // the reference path's class (ForestHomotopy.h)
     };
 
     bgonav::Box box2(double x0, double y0, double x1, double y1)
@@ -93,9 +97,14 @@ namespace
             boxes.push_back(b);
         }
         auto world = std::make_shared<bgonav::World>(2, box2(0., 0., kSide, kSide), std::move(boxes));
-        layout.reference = bgonav::shortestPathLength2D(*world, layout.start, layout.goal, kRadius);
+        const bgonav::ReferencePath reference =
+            bgonav::shortestReferencePath2D(*world, layout.start, layout.goal, kRadius);
+        layout.reference = reference.length;
         if (std::isfinite(layout.reference))
+        {
+            layout.referenceWord = bgonav::benchmark::homotopyWord(*world, reference.points);
             layout.world = std::move(world);
+        }
         return layout;
     }
 
@@ -104,6 +113,10 @@ namespace
         double seconds{std::numeric_limits<double>::infinity()};
         double relativeLength{std::numeric_limits<double>::infinity()};
         bool valid{false};
+        // --breakdown only: the converged local optimum of the returned path, relative to the reference, and
+        // whether the returned path and that optimum are in the reference's class.
+        double relativeOptimum{std::numeric_limits<double>::quiet_NaN()};
+        bool referenceClass{false}, optimumInClass{false};
     };
 
     bool pathFree(const bgonav::World &world, const og::PathGeometric &path)
@@ -120,7 +133,7 @@ namespace
 
     /** One run; bgo selects BGO-RRT-Connect (stage times added to *times), else RRTConnect + simplifyMax. */
     Run runOnce(const Layout &layout, bool bgo, std::uint32_t seed, const Params &params,
-                bgonav::PostProcessingTimes *times)
+                bgonav::PostProcessingTimes *times, bool breakdown)
     {
         bgonav::reseedOmpl(seed);
         auto space = std::make_shared<ob::RealVectorStateSpace>(2);
@@ -165,18 +178,30 @@ namespace
         run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         run.relativeLength = path.length() / layout.reference;
         run.valid = pathFree(*layout.world, path);
+        if (breakdown)
+        {
+            namespace bb = bgonav::benchmark;
+            const bb::HomotopyWord word = bb::homotopyWord(*layout.world, bb::pathPoints(path));
+            run.referenceClass = word == layout.referenceWord;
+            bb::convergedLocalOptimum(path);
+            run.relativeOptimum = path.length() / layout.reference;
+            run.optimumInClass = bb::homotopyWord(*layout.world, bb::pathPoints(path)) == word;
+        }
         return run;
     }
 
     struct Sample
     {
-        std::vector<double> seconds, relativeLength;
-        int invalid{0};
+        std::vector<double> seconds, relativeLength, relativeOptimum;
+        int invalid{0}, referenceClass{0}, optimumInClass{0};
         void add(const Run &run)
         {
             seconds.push_back(run.seconds);
             relativeLength.push_back(run.relativeLength);
             invalid += run.valid ? 0 : 1;
+            relativeOptimum.push_back(run.relativeOptimum);
+            referenceClass += run.referenceClass ? 1 : 0;
+            optimumInClass += run.optimumInClass ? 1 : 0;
         }
     };
 
@@ -231,6 +256,7 @@ namespace
         int layouts = 24, runs = 50;
         std::uint32_t seed = 1;
         bool bgoOnly = false;
+        bool breakdown = false;
         Params params;
     };
 
@@ -254,6 +280,8 @@ namespace
             }
             else if (arg == "--bgo-only")
                 o.bgoOnly = true;
+            else if (arg == "--breakdown")
+                o.breakdown = true;
             else if (arg == "--param" && hasValue)
             {
                 const std::string kv = argv[++i];
@@ -268,7 +296,7 @@ namespace
             else
             {
                 std::cerr << "error: unknown or incomplete argument '" << arg << "'\nusage: forest_first_path_benchmark "
-                          << "[--layouts N] [--runs N] [--seed S] [--quick] [--bgo-only] [--param K=V]...\n";
+                          << "[--layouts N] [--runs N] [--seed S] [--quick] [--bgo-only] [--breakdown] [--param K=V]...\n";
                 return 2;
             }
         }
@@ -293,6 +321,29 @@ namespace
         all.seconds.insert(all.seconds.end(), one.seconds.begin(), one.seconds.end());
         all.relativeLength.insert(all.relativeLength.end(), one.relativeLength.begin(), one.relativeLength.end());
         all.invalid += one.invalid;
+        all.relativeOptimum.insert(all.relativeOptimum.end(), one.relativeOptimum.begin(), one.relativeOptimum.end());
+        all.referenceClass += one.referenceClass;
+        all.optimumInClass += one.optimumInClass;
+    }
+
+    /** \brief Mean excess over the reference split into slack within the path's class (length over its converged
+        local optimum) and the class (local optimum over the reference), with the share of runs in the
+        reference's class; --breakdown only. */
+    void printBreakdown(const char *name, const Sample &s)
+    {
+        if (s.seconds.empty())
+            return;
+        double slack = 0., cls = 0.;
+        for (std::size_t i = 0; i < s.relativeLength.size(); ++i)
+        {
+            slack += s.relativeLength[i] - s.relativeOptimum[i];
+            cls += s.relativeOptimum[i] - 1.;
+        }
+        const double n = static_cast<double>(s.relativeLength.size());
+        std::printf("  %-20s length %.4f, local optimum %.4f (medians); mean excess %.4f = within class %.4f + class "
+                    "%.4f; in the reference's class %d of %zu; optimum kept the class %d\n",
+                    name, bgonav::benchmark::median(s.relativeLength), bgonav::benchmark::median(s.relativeOptimum),
+                    (slack + cls) / n, slack / n, cls / n, s.referenceClass, s.relativeLength.size(), s.optimumInClass);
     }
 
     /** \brief The runs of one layout, the two planners interleaved (alternating which goes first), and its table line. */
@@ -309,7 +360,7 @@ namespace
                 if (!isBgo && o.bgoOnly)
                     continue;
                 bgonav::PostProcessingTimes times;
-                const Run run = runOnce(layout, isBgo, runSeed, o.params, isBgo ? &times : nullptr);
+                const Run run = runOnce(layout, isBgo, runSeed, o.params, isBgo ? &times : nullptr, o.breakdown);
                 (isBgo ? bgo : rrtc).add(run);
                 if (isBgo && std::isfinite(run.seconds))
                     totals.stages.add(run.seconds, times);
@@ -321,12 +372,17 @@ namespace
                     layout.world->obstacles().size(), layout.reference, 1e3 * tb, 1e3 * tr, tb / tr,
                     bgonav::benchmark::median(bgo.relativeLength), bgonav::benchmark::median(rrtc.relativeLength),
                     bgo.invalid + rrtc.invalid ? "  (invalid paths!)" : "");
+        if (o.breakdown)
+        {
+            printBreakdown("BGO-RRT-Connect", bgo);
+            printBreakdown("RRTC + simplifyMax", rrtc);
+        }
         append(totals.bgo, bgo);
         append(totals.rrtc, rrtc);
     }
 
     /** \brief The pooled times and lengths over every layout, then BGO's stage times. */
-    void printSummary(const Totals &totals)
+    void printSummary(const Totals &totals, bool breakdown)
     {
         const double tb = bgonav::benchmark::median(totals.bgo.seconds),
                      tr = bgonav::benchmark::median(totals.rrtc.seconds);
@@ -337,6 +393,12 @@ namespace
         std::printf("length / reference (median): BGO %.4f, RRTC + simplifyMax %.4f; invalid paths: BGO %d, RRTC %d\n",
                     bgonav::benchmark::median(totals.bgo.relativeLength),
                     bgonav::benchmark::median(totals.rrtc.relativeLength), totals.bgo.invalid, totals.rrtc.invalid);
+        if (breakdown)
+        {
+            std::printf("class breakdown over all runs:\n");
+            printBreakdown("BGO-RRT-Connect", totals.bgo);
+            printBreakdown("RRTC + simplifyMax", totals.rrtc);
+        }
         printStages(totals.stages);
     }
 }  // namespace
@@ -362,6 +424,6 @@ int main(int argc, char **argv)
         while (!layout.world);
         runLayout(layout, o, totals);
     }
-    printSummary(totals);
+    printSummary(totals, o.breakdown);
     return 0;
 }

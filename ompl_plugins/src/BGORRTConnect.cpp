@@ -46,6 +46,38 @@ bgonav::BGORRTConnect::BGORRTConnect(const ob::SpaceInformationPtr &si)
         "anytime_growth", throwingSetter<double>("anytime_growth", [this](double g) { return setAnytimeGrowth(g); }),
         [this] { return getAnytimeGrowth(); });
     params_["anytime_growth"].setRangeSuggestion("1.05:.05:4.");
+    params_.declareParam<double>(
+        "step_shrink", throwingSetter<double>("step_shrink", [this](double f) { return setStepShrink(f); }),
+        [this] { return getStepShrink(); });
+    params_["step_shrink"].setRangeSuggestion("0.1:.05:1.");
+    params_.declareParam<double>(
+        "step_growth", throwingSetter<double>("step_growth", [this](double g) { return setStepGrowth(g); }),
+        [this] { return getStepGrowth(); });
+    params_["step_growth"].setRangeSuggestion("1.:.05:4.");
+}
+
+bool bgonav::BGORRTConnect::setStepShrink(double shrink)
+{
+    if (!(shrink > 0. && shrink <= 1.))
+    {
+        OMPL_ERROR("%s: refused step_shrink = %g (expected a factor in (0, 1], 1 = fixed step); keeping %g",
+                   getName().c_str(), shrink, stepShrink_);
+        return false;
+    }
+    stepShrink_ = shrink;
+    return true;
+}
+
+bool bgonav::BGORRTConnect::setStepGrowth(double growth)
+{
+    if (!(growth >= 1.) || !std::isfinite(growth))
+    {
+        OMPL_ERROR("%s: refused step_growth = %g (expected a finite factor >= 1); keeping %g", getName().c_str(),
+                   growth, stepGrowth_);
+        return false;
+    }
+    stepGrowth_ = growth;
+    return true;
 }
 
 bool bgonav::BGORRTConnect::setAnytimeGrowth(double growth)
@@ -199,7 +231,8 @@ bgonav::BGORRTConnect::GrowState bgonav::BGORRTConnect::growTree(TreeData &tree,
                                                                  Motion *rmotion, bool attract, Motion *nearest)
 {
     Motion *nmotion = nearest ? nearest : tree->nearest(rmotion);
-    const double mu = settings_.getRange();
+    // The tree's current step (setStepShrink()): the range, or less after blocked extensions.
+    const double mu = tgi.start ? startStep_ : goalStep_;
     bool reach = true;
     ob::State *dstate = rmotion->state;
     const double d = si_->distance(nmotion->state, rmotion->state);
@@ -213,7 +246,8 @@ bgonav::BGORRTConnect::GrowState bgonav::BGORRTConnect::growTree(TreeData &tree,
     if (attract && position_)
     {
         const AttractionSchedule &schedule = tgi.start ? startSchedule_ : goalSchedule_;
-        const double alpha = schedule.weight() * settings_.effectiveAttraction();
+        // α shrinks with the step, so the pull keeps the ratio to the step that the settings give it.
+        const double alpha = schedule.weight() * settings_.effectiveAttraction() * (mu / settings_.getRange());
         const ob::State *target = alpha > 0. ? attractionTarget(nmotion, tgi.start) : nullptr;
         if (target)
         {
@@ -300,6 +334,7 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
     if (!sampler_)
         sampler_ = si_->allocStateSampler();
     exactValidation_ = exactWorldValidation(*si_);
+    startStep_ = goalStep_ = settings_.getRange();
     startSchedule_.setDecay(settings_.getAttractionDecay());
     goalSchedule_.setDecay(settings_.getAttractionDecay());
     OMPL_INFORM("%s: Starting planning with %d states already in datastructure", getName().c_str(),
@@ -410,12 +445,15 @@ bgonav::BGORRTConnect::Motion *bgonav::BGORRTConnect::extendActiveTree(TreeData 
         sampler_->sampleUniform(rstate);
 
     AttractionSchedule &schedule = tgi.start ? startSchedule_ : goalSchedule_;
+    double &step = tgi.start ? startStep_ : goalStep_;
     if (growTree(tree, tgi, rmotion, true) == TRAPPED)
     {
+        step = std::max(step * stepShrink_, settings_.getRange() * kMinStepFraction);
         schedule.onFailure();
         ++failedExtensions_;
         return nullptr;
     }
+    step = std::min(step * stepGrowth_, settings_.getRange());
     Motion *addedMotion = tgi.xmotion;
     if (const ob::State *target = attractionTarget(addedMotion, tgi.start))
         schedule.onNewNode(si_->distance(addedMotion->state, target));

@@ -121,6 +121,25 @@ namespace bgonav
         static constexpr unsigned int kAnytimeGraphNeighbors = 6;
         unsigned long failedExtensions() const { return failedExtensions_; }
 
+        /** \brief Step adaptation (an addition to the thesis): each tree's step starts at the range; an extension
+            that is blocked (invalid motion, bounds, kinematic refusal) multiplies that tree's step by step_shrink,
+            down to kMinStepFraction of the range, and each added state multiplies it by step_growth, up to the
+            range again. The attraction α scales with the step. In open space the step stays the range; among
+            many obstacles it settles where extensions pass between them, so the trees follow the straight line
+            between the obstacles instead of detouring around the free regions that long steps need (on random
+            forests the first connection's route is then much more often the shortest one; docs/forest_first_path.md).
+            The connect phase steps at the connecting tree's current step. step_shrink = 1 switches it off (the
+            fixed step of the thesis). Refused (false, OMPL_ERROR, old value kept) outside (0, 1]. */
+        bool setStepShrink(double shrink);
+        double getStepShrink() const { return stepShrink_; }
+        /** \brief See setStepShrink(); refused below 1 or not finite. */
+        bool setStepGrowth(double growth);
+        double getStepGrowth() const { return stepGrowth_; }
+        static constexpr double kDefaultStepShrink = 0.6;
+        static constexpr double kDefaultStepGrowth = 1.5;
+        /** \brief The smallest step as a fraction of the range. */
+        static constexpr double kMinStepFraction = 0.125;
+
         /** \brief Keep both trees in NN, an OMPL nearest-neighbour structure (ompl::NearestNeighborsGNAT, ...),
             instead of the default (allocTreeNearestNeighbors: EuclideanNearestNeighbors on a RealVectorStateSpace).
             Clears the planner, as RRTConnect's does. */
@@ -243,6 +262,10 @@ namespace bgonav
         /// si validates states and motions exactly on one World (set by solve(); see exactWorldValidation).
         bool exactValidation_{false};
         unsigned int graphNeighbors_{0};
+        double stepShrink_{kDefaultStepShrink};
+        double stepGrowth_{kDefaultStepGrowth};
+        // Each tree's current step (μ after shrinking and growing), reset to the range by solve().
+        double startStep_{0.}, goalStep_{0.};
         double exploreFactor_{1.};
         bool anytime_{false};
         double anytimeGrowth_{1.25};
