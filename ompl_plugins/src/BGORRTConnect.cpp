@@ -448,7 +448,10 @@ bgonav::BGORRTConnect::Motion *bgonav::BGORRTConnect::extendActiveTree(TreeData 
     double &step = tgi.start ? startStep_ : goalStep_;
     if (growTree(tree, tgi, rmotion, true) == TRAPPED)
     {
-        step = std::max(step * stepShrink_, settings_.getRange() * kMinStepFraction);
+        // Never below the minimum segment length: shorter steps would all be refused.
+        const double floor = std::min(settings_.getRange(), std::max(settings_.getRange() * kMinStepFraction,
+                                                                     settings_.constraints().minSegmentLength));
+        step = std::max(step * stepShrink_, floor);
         schedule.onFailure();
         ++failedExtensions_;
         return nullptr;

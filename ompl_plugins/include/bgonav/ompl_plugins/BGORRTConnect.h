@@ -123,7 +123,7 @@ namespace bgonav
 
         /** \brief Step adaptation (an addition to the thesis): each tree's step starts at the range; an extension
             that is blocked (invalid motion, bounds, kinematic refusal) multiplies that tree's step by step_shrink,
-            down to kMinStepFraction of the range, and each added state multiplies it by step_growth, up to the
+            down to kMinStepFraction of the range (or the minimum segment length if that is more), and each added state multiplies it by step_growth, up to the
             range again. The attraction α scales with the step. In open space the step stays the range; among
             many obstacles it settles where extensions pass between them, so the trees follow the straight line
             between the obstacles instead of detouring around the free regions that long steps need (on random
