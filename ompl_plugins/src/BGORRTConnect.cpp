@@ -54,6 +54,10 @@ bgonav::BGORRTConnect::BGORRTConnect(const ob::SpaceInformationPtr &si)
         "step_growth", throwingSetter<double>("step_growth", [this](double g) { return setStepGrowth(g); }),
         [this] { return getStepGrowth(); });
     params_["step_growth"].setRangeSuggestion("1.:.05:4.");
+    params_.declareParam<double>(
+        "step_floor", throwingSetter<double>("step_floor", [this](double f) { return setStepFloor(f); }),
+        [this] { return getStepFloor(); });
+    params_["step_floor"].setRangeSuggestion("0.01:.01:1.");
 }
 
 bool bgonav::BGORRTConnect::setStepShrink(double shrink)
@@ -66,6 +70,25 @@ bool bgonav::BGORRTConnect::setStepShrink(double shrink)
     }
     stepShrink_ = shrink;
     return true;
+}
+
+bool bgonav::BGORRTConnect::setStepFloor(double fraction)
+{
+    if (!(fraction > 0. && fraction <= 1.))
+    {
+        OMPL_ERROR("%s: refused step_floor = %g (expected a fraction of the space's extent in (0, 1]); keeping %g",
+                   getName().c_str(), fraction, stepFloor_);
+        return false;
+    }
+    stepFloor_ = fraction;
+    return true;
+}
+
+double bgonav::BGORRTConnect::smallestStep() const
+{
+    // Never below the minimum segment length either: shorter steps would all be refused.
+    const double floor = std::max(stepFloor_ * si_->getMaximumExtent(), settings_.constraints().minSegmentLength);
+    return std::min(settings_.getRange(), floor);
 }
 
 bool bgonav::BGORRTConnect::setStepGrowth(double growth)
@@ -448,10 +471,7 @@ bgonav::BGORRTConnect::Motion *bgonav::BGORRTConnect::extendActiveTree(TreeData 
     double &step = tgi.start ? startStep_ : goalStep_;
     if (growTree(tree, tgi, rmotion, true) == TRAPPED)
     {
-        // Never below the minimum segment length: shorter steps would all be refused.
-        const double floor = std::min(settings_.getRange(), std::max(settings_.getRange() * kMinStepFraction,
-                                                                     settings_.constraints().minSegmentLength));
-        step = std::max(step * stepShrink_, floor);
+        step = std::max(step * stepShrink_, smallestStep());
         schedule.onFailure();
         ++failedExtensions_;
         return nullptr;

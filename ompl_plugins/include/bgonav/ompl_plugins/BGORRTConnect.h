@@ -123,22 +123,28 @@ namespace bgonav
 
         /** \brief Step adaptation (an addition to the thesis): each tree's step starts at the range; an extension
             that is blocked (invalid motion, bounds, kinematic refusal) multiplies that tree's step by step_shrink,
-            down to kMinStepFraction of the range (or the minimum segment length if that is more), and each added state multiplies it by step_growth, up to the
-            range again. The attraction α scales with the step. In open space the step stays the range; among
-            many obstacles it settles where extensions pass between them, so the trees follow the straight line
-            between the obstacles instead of detouring around the free regions that long steps need (on random
-            forests the first connection's route is then much more often the shortest one; docs/forest_first_path.md).
-            The connect phase steps at the connecting tree's current step. step_shrink = 1 switches it off (the
-            fixed step of the thesis). Refused (false, OMPL_ERROR, old value kept) outside (0, 1]. */
+            down to step_floor times the space's maximum extent (or the minimum segment length if that is more;
+            never above the range), and each added state multiplies it by step_growth, up to the range again.
+            The attraction α scales with the step, and the connect phase steps at the connecting tree's current
+            step. A range at or below the floor (a small range chosen for a map with narrow passages or traps,
+            where short steps would slow the exploration) is never adapted. With the automatic range (a fifth
+            of the extent) among many obstacles the step settles where extensions pass between them, so the
+            trees follow the straight line between the obstacles instead of detouring around the free regions
+            that long steps need: on random forests the first connection's route is much more often the
+            shortest one (docs/forest_first_path.md). step_shrink = 1 switches it off (the thesis's fixed step).
+            Refused (false, OMPL_ERROR, old value kept) outside (0, 1]. */
         bool setStepShrink(double shrink);
         double getStepShrink() const { return stepShrink_; }
         /** \brief See setStepShrink(); refused below 1 or not finite. */
         bool setStepGrowth(double growth);
         double getStepGrowth() const { return stepGrowth_; }
+        /** \brief See setStepShrink(): the smallest step as a fraction of the space's maximum extent; refused
+            outside (0, 1] (a floor of 0 would let the steps, and with them the trees' progress, vanish). */
+        bool setStepFloor(double fraction);
+        double getStepFloor() const { return stepFloor_; }
         static constexpr double kDefaultStepShrink = 0.6;
         static constexpr double kDefaultStepGrowth = 1.5;
-        /** \brief The smallest step as a fraction of the range. */
-        static constexpr double kMinStepFraction = 0.125;
+        static constexpr double kDefaultStepFloor = 0.04;
 
         /** \brief Keep both trees in NN, an OMPL nearest-neighbour structure (ompl::NearestNeighborsGNAT, ...),
             instead of the default (allocTreeNearestNeighbors: EuclideanNearestNeighbors on a RealVectorStateSpace).
@@ -230,6 +236,8 @@ namespace bgonav
         /** \brief The attracted extension step of tree toward a sample (goal-biased toward the other tree's
             roots); the new node, or nullptr when the step failed. */
         Motion *extendActiveTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion);
+        /** \brief The step that step adaptation does not go below (setStepFloor()). */
+        double smallestStep() const;
         /** \brief RRT-Connect's connect loop: tree steps greedily toward rmotion until it reaches it or is
             trapped. */
         GrowState connectTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion,
@@ -264,6 +272,7 @@ namespace bgonav
         unsigned int graphNeighbors_{0};
         double stepShrink_{kDefaultStepShrink};
         double stepGrowth_{kDefaultStepGrowth};
+        double stepFloor_{kDefaultStepFloor};
         // Each tree's current step (μ after shrinking and growing), reset to the range by solve().
         double startStep_{0.}, goalStep_{0.};
         double exploreFactor_{1.};
