@@ -143,7 +143,7 @@ namespace bgonav
         bool setStepFloor(double fraction);
         double getStepFloor() const { return stepFloor_; }
         static constexpr double kDefaultStepShrink = 0.6;
-        static constexpr double kDefaultStepGrowth = 1.5;
+        static constexpr double kDefaultStepGrowth = 2.;
         static constexpr double kDefaultStepFloor = 0.04;
 
         /** \brief Keep both trees in NN, an OMPL nearest-neighbour structure (ompl::NearestNeighborsGNAT, ...),
