@@ -327,6 +327,7 @@ struct bgonav::BGORRTConnect::SolveContext
     PostProcessingSteps steps{};
     bool useGraph{false};
     bool anytime{false};
+    bool adaptSteps{true};
     double bestLength{std::numeric_limits<double>::infinity()};
     bool solved{false};
     bool objectiveSatisfied{false};
@@ -437,7 +438,7 @@ bgonav::BGORRTConnect::Iteration bgonav::BGORRTConnect::iterate(SolveContext &ct
         }
     }
 
-    Motion *addedMotion = extendActiveTree(tree, tgi, ctx.rmotion);
+    Motion *addedMotion = extendActiveTree(tree, tgi, ctx.rmotion, ctx.adaptSteps);
     if (!addedMotion)
         return Iteration::Continue;
     // CONNECT: the other tree grows greedily (unattracted) toward the new node.
@@ -458,7 +459,7 @@ bgonav::BGORRTConnect::Iteration bgonav::BGORRTConnect::iterate(SolveContext &ct
 }
 
 bgonav::BGORRTConnect::Motion *bgonav::BGORRTConnect::extendActiveTree(TreeData &tree, TreeGrowingInfo &tgi,
-                                                                       Motion *rmotion)
+                                                                       Motion *rmotion, bool adaptStep)
 {
     ob::State *rstate = rmotion->state;
     const std::vector<const ob::State *> &otherRoots = tgi.start ? goalRoots_ : startRoots_;
@@ -471,12 +472,14 @@ bgonav::BGORRTConnect::Motion *bgonav::BGORRTConnect::extendActiveTree(TreeData 
     double &step = tgi.start ? startStep_ : goalStep_;
     if (growTree(tree, tgi, rmotion, true) == TRAPPED)
     {
-        step = std::max(step * stepShrink_, smallestStep());
+        if (adaptStep)
+            step = std::max(step * stepShrink_, smallestStep());
         schedule.onFailure();
         ++failedExtensions_;
         return nullptr;
     }
-    step = std::min(step * stepGrowth_, settings_.getRange());
+    if (adaptStep)
+        step = std::min(step * stepGrowth_, settings_.getRange());
     Motion *addedMotion = tgi.xmotion;
     if (const ob::State *target = attractionTarget(addedMotion, tgi.start))
         schedule.onNewNode(si_->distance(addedMotion->state, target));
@@ -511,8 +514,14 @@ bool bgonav::BGORRTConnect::onConnection(SolveContext &ctx, Motion *startMotion,
         goalMotion = goalMotion->parent;
     bridges_.emplace_back(startMotion, goalMotion);
     if (bridges_.size() == ctx.firstBridge + 1)
+    {
         ctx.exploreTarget = static_cast<std::size_t>(
             std::ceil(exploreFactor_ * static_cast<double>(tStart_->size() + tGoal_->size())));
+        // Step adaptation serves the first connection; the exploration after it (explore_factor, anytime) grows
+        // at the range, whose spread-out states give the graph search its routes.
+        startStep_ = goalStep_ = settings_.getRange();
+        ctx.adaptSteps = false;
+    }
     // With the graph search, states grown after the first connection are more routes to choose from.
     if (!ctx.useGraph || (!ctx.anytime && tStart_->size() + tGoal_->size() >= ctx.exploreTarget))
         return true;

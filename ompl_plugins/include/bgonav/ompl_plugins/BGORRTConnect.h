@@ -126,7 +126,8 @@ namespace bgonav
             down to step_floor times the space's maximum extent (or the minimum segment length if that is more;
             never above the range), and each added state multiplies it by step_growth, up to the range again.
             The attraction α scales with the step, and the connect phase steps at the connecting tree's current
-            step. A range at or below the floor (a small range chosen for a map with narrow passages or traps,
+            step. Only until the first connection of a solve() call: the exploration after it (explore_factor,
+            anytime mode) grows at the range, whose spread-out states give the graph search its routes. A range at or below the floor (a small range chosen for a map with narrow passages or traps,
             where short steps would slow the exploration) is never adapted. With the automatic range (a fifth
             of the extent) among many obstacles the step settles where extensions pass between them, so the
             trees follow the straight line between the obstacles instead of detouring around the free regions
@@ -234,8 +235,9 @@ namespace bgonav
         /** \brief A new root of tree holding a copy of state, also listed in roots. */
         Motion *addRoot(TreeData &tree, std::vector<const ompl::base::State *> &roots, const ompl::base::State *state);
         /** \brief The attracted extension step of tree toward a sample (goal-biased toward the other tree's
-            roots); the new node, or nullptr when the step failed. */
-        Motion *extendActiveTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion);
+            roots); the new node, or nullptr when the step failed. adaptStep: update the tree's step
+            (setStepShrink()). */
+        Motion *extendActiveTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion, bool adaptStep);
         /** \brief The step that step adaptation does not go below (setStepFloor()). */
         double smallestStep() const;
         /** \brief RRT-Connect's connect loop: tree steps greedily toward rmotion until it reaches it or is
