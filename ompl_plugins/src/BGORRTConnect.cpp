@@ -46,61 +46,7 @@ bgonav::BGORRTConnect::BGORRTConnect(const ob::SpaceInformationPtr &si)
         "anytime_growth", throwingSetter<double>("anytime_growth", [this](double g) { return setAnytimeGrowth(g); }),
         [this] { return getAnytimeGrowth(); });
     params_["anytime_growth"].setRangeSuggestion("1.05:.05:4.");
-    params_.declareParam<double>(
-        "step_shrink", throwingSetter<double>("step_shrink", [this](double f) { return setStepShrink(f); }),
-        [this] { return getStepShrink(); });
-    params_["step_shrink"].setRangeSuggestion("0.1:.05:1.");
-    params_.declareParam<double>(
-        "step_growth", throwingSetter<double>("step_growth", [this](double g) { return setStepGrowth(g); }),
-        [this] { return getStepGrowth(); });
-    params_["step_growth"].setRangeSuggestion("1.:.05:4.");
-    params_.declareParam<double>(
-        "step_floor", throwingSetter<double>("step_floor", [this](double f) { return setStepFloor(f); }),
-        [this] { return getStepFloor(); });
-    params_["step_floor"].setRangeSuggestion("0.01:.01:1.");
-}
-
-bool bgonav::BGORRTConnect::setStepShrink(double shrink)
-{
-    if (!(shrink > 0. && shrink <= 1.))
-    {
-        OMPL_ERROR("%s: refused step_shrink = %g (expected a factor in (0, 1], 1 = fixed step); keeping %g",
-                   getName().c_str(), shrink, stepShrink_);
-        return false;
-    }
-    stepShrink_ = shrink;
-    return true;
-}
-
-bool bgonav::BGORRTConnect::setStepFloor(double fraction)
-{
-    if (!(fraction > 0. && fraction <= 1.))
-    {
-        OMPL_ERROR("%s: refused step_floor = %g (expected a fraction of the space's extent in (0, 1]); keeping %g",
-                   getName().c_str(), fraction, stepFloor_);
-        return false;
-    }
-    stepFloor_ = fraction;
-    return true;
-}
-
-double bgonav::BGORRTConnect::smallestStep() const
-{
-    // Never below the minimum segment length either: shorter steps would all be refused.
-    const double floor = std::max(stepFloor_ * si_->getMaximumExtent(), settings_.constraints().minSegmentLength);
-    return std::min(settings_.getRange(), floor);
-}
-
-bool bgonav::BGORRTConnect::setStepGrowth(double growth)
-{
-    if (!(growth >= 1.) || !std::isfinite(growth))
-    {
-        OMPL_ERROR("%s: refused step_growth = %g (expected a finite factor >= 1); keeping %g", getName().c_str(),
-                   growth, stepGrowth_);
-        return false;
-    }
-    stepGrowth_ = growth;
-    return true;
+    declareStepAdaptationParams();
 }
 
 bool bgonav::BGORRTConnect::setAnytimeGrowth(double growth)

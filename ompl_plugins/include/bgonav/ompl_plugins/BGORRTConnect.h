@@ -240,6 +240,8 @@ namespace bgonav
         Motion *extendActiveTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion, bool adaptStep);
         /** \brief The step that step adaptation does not go below (setStepFloor()). */
         double smallestStep() const;
+        /** \brief Declares step_shrink, step_growth and step_floor in params_ (BGORRTConnectStepAdaptation.cpp). */
+        void declareStepAdaptationParams();
         /** \brief RRT-Connect's connect loop: tree steps greedily toward rmotion until it reaches it or is
             trapped. */
         GrowState connectTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion,
