@@ -295,8 +295,9 @@ namespace
             }
             else
             {
-                std::cerr << "error: unknown or incomplete argument '" << arg << "'\nusage: forest_first_path_benchmark "
-                          << "[--layouts N] [--runs N] [--seed S] [--quick] [--bgo-only] [--breakdown] [--param K=V]...\n";
+                std::cerr << "error: unknown or incomplete argument '" << arg
+                          << "'\nusage: forest_first_path_benchmark [--layouts N] [--runs N] [--seed S] [--quick] "
+                          << "[--bgo-only] [--breakdown] [--param K=V]...\n";
                 return 2;
             }
         }

@@ -101,7 +101,9 @@ namespace
         std::shared_ptr<ob::ProblemDefinition> pdef;
     };
 
-    Solved solve(const Problem &problem, std::uint32_t seed, const std::vector<std::pair<const char *, const char *>> &params)
+    using Params = std::vector<std::pair<const char *, const char *>>;
+
+    Solved solve(const Problem &problem, std::uint32_t seed, const Params &params)
     {
         const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
         ompl::msg::setLogLevel(ompl::msg::LOG_NONE);

@@ -127,8 +127,9 @@ namespace bgonav
             never above the range), and each added state multiplies it by step_growth, up to the range again.
             The attraction α scales with the step, and the connect phase steps at the connecting tree's current
             step. Only until the first connection of a solve() call: the exploration after it (explore_factor,
-            anytime mode) grows at the range, whose spread-out states give the graph search its routes. A range at or below the floor (a small range chosen for a map with narrow passages or traps,
-            where short steps would slow the exploration) is never adapted. With the automatic range (a fifth
+            anytime mode) grows at the range, whose spread-out states give the graph search its routes. A range
+            at or below the floor (a small range chosen for a map with narrow passages or traps, where short
+            steps would slow the exploration) is never adapted. With the automatic range (a fifth
             of the extent) among many obstacles the step settles where extensions pass between them, so the
             trees follow the straight line between the obstacles instead of detouring around the free regions
             that long steps need: on random forests the first connection's route is much more often the
