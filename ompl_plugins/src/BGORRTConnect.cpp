@@ -46,6 +46,7 @@ bgonav::BGORRTConnect::BGORRTConnect(const ob::SpaceInformationPtr &si)
         "anytime_growth", throwingSetter<double>("anytime_growth", [this](double g) { return setAnytimeGrowth(g); }),
         [this] { return getAnytimeGrowth(); });
     params_["anytime_growth"].setRangeSuggestion("1.05:.05:4.");
+    declareStepAdaptationParams();
 }
 
 bool bgonav::BGORRTConnect::setAnytimeGrowth(double growth)
@@ -199,7 +200,8 @@ bgonav::BGORRTConnect::GrowState bgonav::BGORRTConnect::growTree(TreeData &tree,
                                                                  Motion *rmotion, bool attract, Motion *nearest)
 {
     Motion *nmotion = nearest ? nearest : tree->nearest(rmotion);
-    const double mu = settings_.getRange();
+    // The tree's current step (setStepShrink()): the range, or less after blocked extensions.
+    const double mu = tgi.start ? startStep_ : goalStep_;
     bool reach = true;
     ob::State *dstate = rmotion->state;
     const double d = si_->distance(nmotion->state, rmotion->state);
@@ -213,7 +215,8 @@ bgonav::BGORRTConnect::GrowState bgonav::BGORRTConnect::growTree(TreeData &tree,
     if (attract && position_)
     {
         const AttractionSchedule &schedule = tgi.start ? startSchedule_ : goalSchedule_;
-        const double alpha = schedule.weight() * settings_.effectiveAttraction();
+        // α shrinks with the step, so the pull keeps the ratio to the step that the settings give it.
+        const double alpha = schedule.weight() * settings_.effectiveAttraction() * (mu / settings_.getRange());
         const ob::State *target = alpha > 0. ? attractionTarget(nmotion, tgi.start) : nullptr;
         if (target)
         {
@@ -270,6 +273,7 @@ struct bgonav::BGORRTConnect::SolveContext
     PostProcessingSteps steps{};
     bool useGraph{false};
     bool anytime{false};
+    bool adaptSteps{true};
     double bestLength{std::numeric_limits<double>::infinity()};
     bool solved{false};
     bool objectiveSatisfied{false};
@@ -300,6 +304,7 @@ ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondi
     if (!sampler_)
         sampler_ = si_->allocStateSampler();
     exactValidation_ = exactWorldValidation(*si_);
+    startStep_ = goalStep_ = settings_.getRange();
     startSchedule_.setDecay(settings_.getAttractionDecay());
     goalSchedule_.setDecay(settings_.getAttractionDecay());
     OMPL_INFORM("%s: Starting planning with %d states already in datastructure", getName().c_str(),
@@ -379,7 +384,7 @@ bgonav::BGORRTConnect::Iteration bgonav::BGORRTConnect::iterate(SolveContext &ct
         }
     }
 
-    Motion *addedMotion = extendActiveTree(tree, tgi, ctx.rmotion);
+    Motion *addedMotion = extendActiveTree(tree, tgi, ctx.rmotion, ctx.adaptSteps);
     if (!addedMotion)
         return Iteration::Continue;
     // CONNECT: the other tree grows greedily (unattracted) toward the new node.
@@ -400,7 +405,7 @@ bgonav::BGORRTConnect::Iteration bgonav::BGORRTConnect::iterate(SolveContext &ct
 }
 
 bgonav::BGORRTConnect::Motion *bgonav::BGORRTConnect::extendActiveTree(TreeData &tree, TreeGrowingInfo &tgi,
-                                                                       Motion *rmotion)
+                                                                       Motion *rmotion, bool adaptStep)
 {
     ob::State *rstate = rmotion->state;
     const std::vector<const ob::State *> &otherRoots = tgi.start ? goalRoots_ : startRoots_;
@@ -410,12 +415,17 @@ bgonav::BGORRTConnect::Motion *bgonav::BGORRTConnect::extendActiveTree(TreeData 
         sampler_->sampleUniform(rstate);
 
     AttractionSchedule &schedule = tgi.start ? startSchedule_ : goalSchedule_;
+    double &step = tgi.start ? startStep_ : goalStep_;
     if (growTree(tree, tgi, rmotion, true) == TRAPPED)
     {
+        if (adaptStep)
+            step = std::max(step * stepShrink_, smallestStep());
         schedule.onFailure();
         ++failedExtensions_;
         return nullptr;
     }
+    if (adaptStep)
+        step = std::min(step * stepGrowth_, settings_.getRange());
     Motion *addedMotion = tgi.xmotion;
     if (const ob::State *target = attractionTarget(addedMotion, tgi.start))
         schedule.onNewNode(si_->distance(addedMotion->state, target));
@@ -450,8 +460,14 @@ bool bgonav::BGORRTConnect::onConnection(SolveContext &ctx, Motion *startMotion,
         goalMotion = goalMotion->parent;
     bridges_.emplace_back(startMotion, goalMotion);
     if (bridges_.size() == ctx.firstBridge + 1)
+    {
         ctx.exploreTarget = static_cast<std::size_t>(
             std::ceil(exploreFactor_ * static_cast<double>(tStart_->size() + tGoal_->size())));
+        // Step adaptation serves the first connection; the exploration after it (explore_factor, anytime) grows
+        // at the range, whose spread-out states give the graph search its routes.
+        startStep_ = goalStep_ = settings_.getRange();
+        ctx.adaptSteps = false;
+    }
     // With the graph search, states grown after the first connection are more routes to choose from.
     if (!ctx.useGraph || (!ctx.anytime && tStart_->size() + tGoal_->size() >= ctx.exploreTarget))
         return true;

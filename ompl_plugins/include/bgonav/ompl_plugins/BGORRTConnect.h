@@ -121,6 +121,33 @@ namespace bgonav
         static constexpr unsigned int kAnytimeGraphNeighbors = 6;
         unsigned long failedExtensions() const { return failedExtensions_; }
 
+        /** \brief Step adaptation (an addition to the thesis): each tree's step starts at the range; an extension
+            that is blocked (invalid motion, bounds, kinematic refusal) multiplies that tree's step by step_shrink,
+            down to step_floor times the space's maximum extent (or the minimum segment length if that is more;
+            never above the range), and each added state multiplies it by step_growth, up to the range again.
+            The attraction α scales with the step, and the connect phase steps at the connecting tree's current
+            step. Only until the first connection of a solve() call: the exploration after it (explore_factor,
+            anytime mode) grows at the range, whose spread-out states give the graph search its routes. A range
+            at or below the floor (a small range chosen for a map with narrow passages or traps, where short
+            steps would slow the exploration) is never adapted. With the automatic range (a fifth
+            of the extent) among many obstacles the step settles where extensions pass between them, so the
+            trees follow the straight line between the obstacles instead of detouring around the free regions
+            that long steps need: on random forests the first connection's route is much more often the
+            shortest one (docs/forest_first_path.md). step_shrink = 1 switches it off (the thesis's fixed step).
+            Refused (false, OMPL_ERROR, old value kept) outside (0, 1]. */
+        bool setStepShrink(double shrink);
+        double getStepShrink() const { return stepShrink_; }
+        /** \brief See setStepShrink(); refused below 1 or not finite. */
+        bool setStepGrowth(double growth);
+        double getStepGrowth() const { return stepGrowth_; }
+        /** \brief See setStepShrink(): the smallest step as a fraction of the space's maximum extent; refused
+            outside (0, 1] (a floor of 0 would let the steps, and with them the trees' progress, vanish). */
+        bool setStepFloor(double fraction);
+        double getStepFloor() const { return stepFloor_; }
+        static constexpr double kDefaultStepShrink = 0.6;
+        static constexpr double kDefaultStepGrowth = 2.;
+        static constexpr double kDefaultStepFloor = 0.04;
+
         /** \brief Keep both trees in NN, an OMPL nearest-neighbour structure (ompl::NearestNeighborsGNAT, ...),
             instead of the default (allocTreeNearestNeighbors: EuclideanNearestNeighbors on a RealVectorStateSpace).
             Clears the planner, as RRTConnect's does. */
@@ -209,8 +236,13 @@ namespace bgonav
         /** \brief A new root of tree holding a copy of state, also listed in roots. */
         Motion *addRoot(TreeData &tree, std::vector<const ompl::base::State *> &roots, const ompl::base::State *state);
         /** \brief The attracted extension step of tree toward a sample (goal-biased toward the other tree's
-            roots); the new node, or nullptr when the step failed. */
-        Motion *extendActiveTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion);
+            roots); the new node, or nullptr when the step failed. adaptStep: update the tree's step
+            (setStepShrink()). */
+        Motion *extendActiveTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion, bool adaptStep);
+        /** \brief The step that step adaptation does not go below (setStepFloor()). */
+        double smallestStep() const;
+        /** \brief Declares step_shrink, step_growth and step_floor in params_ (BGORRTConnectStepAdaptation.cpp). */
+        void declareStepAdaptationParams();
         /** \brief RRT-Connect's connect loop: tree steps greedily toward rmotion until it reaches it or is
             trapped. */
         GrowState connectTree(TreeData &tree, TreeGrowingInfo &tgi, Motion *rmotion,
@@ -243,6 +275,11 @@ namespace bgonav
         /// si validates states and motions exactly on one World (set by solve(); see exactWorldValidation).
         bool exactValidation_{false};
         unsigned int graphNeighbors_{0};
+        double stepShrink_{kDefaultStepShrink};
+        double stepGrowth_{kDefaultStepGrowth};
+        double stepFloor_{kDefaultStepFloor};
+        // Each tree's current step (μ after shrinking and growing), reset to the range by solve().
+        double startStep_{0.}, goalStep_{0.};
         double exploreFactor_{1.};
         bool anytime_{false};
         double anytimeGrowth_{1.25};
