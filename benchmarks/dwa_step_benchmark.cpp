@@ -92,17 +92,21 @@ namespace
     /** One search of the space-time layer (SpaceTimePlanner::plan, forecast included) from random free states
         to a target `reach` metres away, among the two movers with their tracks known; median and max ms. */
     void replanRow(const std::string &label, const Config &config, const ClearanceSource &source, const World &world,
-                   double reach, int plans)
+                   double reach, int plans, bool tracksKnown = true)
     {
         SpaceTimePlanner planner(config, source);
         MoverTracker tracker(config);
         std::mt19937_64 rng(7);
         std::uniform_real_distribution<double> ux(1.0, 99.0), ua(-M_PI, M_PI), uv(0.0, config.max_speed);
-        const std::vector<PerceivedObstacle> movers{{{27.5, 17.5}, {2.5, 2.5}, {0.0, 2.0}, 0},
-                                                    {{62.5, 72.5}, {2.5, 2.5}, {2.0, 0.0}, 1}};
+        // Without ids the tracker cannot learn a track: each mover may reverse at any instant, so its forecast
+        // fans out along its line (what the controller sees before it has watched a mover turn).
+        const int id = tracksKnown ? 0 : -1;
+        const std::vector<PerceivedObstacle> movers{{{27.5, 17.5}, {2.5, 2.5}, {0.0, 2.0}, id},
+                                                    {{62.5, 72.5}, {2.5, 2.5}, {2.0, 0.0}, tracksKnown ? 1 : -1}};
         const auto instants = static_cast<std::size_t>(std::ceil(config.spacetime_horizon / config.spacetime_step)) + 1;
         std::vector<double> times;
-        std::size_t found = 0, expansions = 0;
+        std::size_t found = 0, expansions = 0, mostExpansions = 0;
+        std::vector<double> failed;
         std::vector<MoverForecast> forecasts;
         for (int i = 0; i < plans; ++i)
         {
@@ -121,10 +125,15 @@ namespace
             times.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
             found += plan.found ? 1 : 0;
             expansions += plan.expansions;
+            mostExpansions = std::max(mostExpansions, plan.expansions);
+            if (!plan.found)
+                failed.push_back(times.back());
         }
+        std::sort(failed.begin(), failed.end());
         std::sort(times.begin(), times.end());
-        std::printf("%-44s %10.4f %10.4f %10zu/%d %12.0f\n", label.c_str(), times[times.size() / 2], times.back(), found,
-                    plans, static_cast<double>(expansions) / plans);
+        std::printf("%-52s %10.4f %10.4f %10zu/%d %12.0f %10zu %14.4f %14.4f\n", label.c_str(), times[times.size() / 2],
+                    times.back(), found, plans, static_cast<double>(expansions) / plans, mostExpansions,
+                    failed.empty() ? 0.0 : failed[failed.size() / 2], failed.empty() ? 0.0 : failed.back());
     }
 }  // namespace
 
@@ -154,6 +163,8 @@ int main(int argc, char **argv)
         setParameter(*c, "goal_approach", 0.0);
     Config eaT4NoLayer = eaT4;
     setParameter(eaT4NoLayer, "spacetime_layer", 0.0);
+    Config eaT5NoLayer = eaT5;
+    setParameter(eaT5NoLayer, "spacetime_layer", 0.0);
     Config ea1600 = eaT5;
     setParameter(ea1600, "v_samples", 40.0);
     setParameter(ea1600, "w_samples", 41.0);
@@ -165,6 +176,7 @@ int main(int argc, char **argv)
                 "cpu median", "candidates", "admissible");
     const std::vector<Row> rows{
         run("ea-dwa T5 20x21, DistanceField2D 0.25 m", eaT5, field, world, steps),
+        run("ea-dwa T5 20x21, space-time layer off", eaT5NoLayer, field, world, steps),
         run("ea-dwa T4 20x21, DistanceField2D 0.25 m", eaT4, field, world, steps),
         run("ea-dwa T4 20x21, space-time layer off", eaT4NoLayer, field, world, steps),
         run("dwa    T5 20x21, DistanceField2D 0.25 m", dwaT5, field, world, steps),
@@ -175,10 +187,14 @@ int main(int argc, char **argv)
         std::printf("%-44s %10.4f %10.4f %10.4f %12.4f %11.1f %11.1f\n", r.label.c_str(), r.median, r.p95, r.mean,
                     r.cpuMedian, r.candidates, r.admissible);
     std::printf("\nOne re-plan of the space-time layer (forecast + search), random starts and targets\n");
-    std::printf("%-44s %10s %10s %12s %12s\n", "configuration", "median ms", "max ms", "found", "expansions");
+    std::printf("%-52s %10s %10s %12s %12s %10s %14s %14s\n", "configuration", "median ms", "max ms", "found",
+                "expansions", "most exp.", "failed median", "failed max ms");
     const int plans = std::max(20, steps / 10);
     replanRow("T5 limits, target 10 m away", eaT5, field, world, 10.0, plans);
     replanRow("T5 limits, target 30 m away", eaT5, field, world, 30.0, plans);
     replanRow("T4 limits, target 10 m away", eaT4, field, world, 10.0, plans);
+    replanRow("T5 limits, target 10 m away, tracks not learnt", eaT5, field, world, 10.0, plans, false);
+    replanRow("T5 limits, target 30 m away, tracks not learnt", eaT5, field, world, 30.0, plans, false);
+    replanRow("T4 limits, target 10 m away, tracks not learnt", eaT4, field, world, 10.0, plans, false);
     return 0;
 }

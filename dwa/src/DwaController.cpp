@@ -16,6 +16,7 @@ namespace bgonav::dwa
       , movers_(config_)
       , governor_(config_)
       , spacetime_(config_, statics)
+      , escape_(config_, statics)
     {
         // Cheap critics first; a zero weight leaves a critic out, as DWB skips scale 0.
         if (config_.velocity_weight > 0.0)
@@ -71,6 +72,7 @@ namespace bgonav::dwa
         steps_taken_ = 0;
         plan_time_ = -1.0;
         plan_ = SpaceTimePlan{};
+        escape_.reset();
     }
 
     std::size_t DwaController::sampleWindow(const UavState &state, const VelocityWindow &window)
@@ -133,6 +135,31 @@ namespace bgonav::dwa
         return slowest;
     }
 
+    std::size_t DwaController::escapeChoice(const UavState &state)
+    {
+        // A recovery, not a trade-off of the critics (whose Vel and Ang terms outweigh turning on the spot): the
+        // admissible candidate that ends facing the escape point best, then the one that ends nearest it.
+        const Eigen::Vector2d point = escape_.point();
+        std::size_t best = 0;
+        double bestError = std::numeric_limits<double>::infinity(), bestDistance = bestError;
+        for (std::size_t k = 0; k < sample_v_.size(); ++k)
+        {
+            generator_.rollout(state, sample_v_[k], sample_w_[k], sample_hold_[k], forecasts_, scratch_);
+            const Pose2D &end = scratch_.poses.back();
+            const Eigen::Vector2d to = point - Eigen::Vector2d(end.x, end.y);
+            const double error = std::abs(wrapAngle(std::atan2(to.y(), to.x()) - end.heading));
+            const double distance = to.norm();
+            // Headings within a few degrees count as one, so that the nearer end decides among them.
+            if (error < bestError - 0.05 || (error < bestError + 0.05 && distance < bestDistance))
+            {
+                best = k;
+                bestError = std::min(error, bestError);
+                bestDistance = distance;
+            }
+        }
+        return best;
+    }
+
     DwaController::DangerStage DwaController::assessDanger(const UavState &state,
                                                            const std::vector<PerceivedObstacle> &movers)
     {
@@ -179,6 +206,15 @@ namespace bgonav::dwa
             context.route.push_back(tracker_.keyPoints()[i]);
         layerCap = config_.spacetime_layer ? applySpaceTimeLayer(state, movers, context)
                                            : std::numeric_limits<double>::infinity();
+        if (escape_.active())
+        {
+            // Out of the pocket first: straight away from the obstacle, then the sub-goal again (but a wait the
+            // layer asks for still holds).
+            if (layerCap > 0.0)
+                layerCap = std::numeric_limits<double>::infinity();
+            context.subGoal = escape_.point();
+            context.route.assign({position, escape_.point()});
+        }
         const Eigen::Vector2d start = context.route.front();
         const Eigen::Vector2d leg = context.subGoal - ((context.subGoal - start).norm() > 1e-9 ? start : position);
         context.pathHeading = leg.squaredNorm() > 0.0 ? std::atan2(leg.y(), leg.x()) : state.heading;
@@ -192,26 +228,28 @@ namespace bgonav::dwa
     {
         constexpr double kNoCap = std::numeric_limits<double>::infinity();
         const double now = static_cast<double>(steps_taken_) * config_.dt;
-        if (movers.empty())
-        {
-            plan_time_ = -1.0;  // nothing to wait for: the DWA alone
-            return kNoCap;
-        }
         const Eigen::Vector2d target = tracker_.current();
         const bool due = plan_time_ < 0.0 || now - plan_time_ >= config_.spacetime_replan - 1e-9 ||
                          plan_sub_goal_ != tracker_.index() || (plan_target_ - target).squaredNorm() > 1e-12;
         if (due)
         {
+            // The key points' legs are statically free, but a UAV that dodged off its leg may face its sub-goal
+            // across an obstacle: the Heading critic then pulls it into the obstacle (DWA's local minimum), and
+            // the grid plan, which goes round, is the way out.
+            plan_detour_ = !segmentKeepsClearance(state.position(), target, statics_,
+                                                  config_.radius + config_.collision_margin, config_.keypoint_check_step);
+            if (movers.empty() && !plan_detour_)
+            {
+                plan_time_ = -1.0;  // nothing to wait for or to go round: the DWA alone
+                return kNoCap;
+            }
             const auto instants = static_cast<std::size_t>(std::ceil(config_.spacetime_horizon / config_.spacetime_step)) + 1;
             movers_.forecast(movers, config_.spacetime_step, instants, plan_forecasts_);
             plan_ = spacetime_.plan(state.position(), std::max(0.0, state.v), target, plan_forecasts_);
-            // The layer steps in only when the movers cost time: a plan as fast as the one without them leaves
-            // the DWA to follow its key points (its own path is smoother than the grid's).
+            // The layer steps in only when the movers cost time or the way is blocked: a plan as fast as the one
+            // without them leaves the DWA to follow its key points (its own path is smoother than the grid's).
             if (plan_.found)
-            {
-                const SpaceTimePlan unhindered = spacetime_.plan(state.position(), std::max(0.0, state.v), target, {});
-                plan_hindered_ = !unhindered.found || plan_.arrival() > unhindered.arrival() + config_.spacetime_slack;
-            }
+                plan_hindered_ = plan_detour_ || plan_.arrival() > plan_.unhinderedArrival + config_.spacetime_slack;
             plan_time_ = now;
             plan_sub_goal_ = tracker_.index();
             plan_target_ = target;
@@ -432,6 +470,11 @@ namespace bgonav::dwa
         out.subGoal = tracker_.current();
         out.subGoalIndex = tracker_.index();
 
+        // Stuck: at rest, free to move by every cap, and yet nothing but turning on the spot is admissible (with
+        // nothing admissible at all the movers are the danger, and the fallback deals with it).
+        const bool forward = std::any_of(sample_v_.begin(), sample_v_.end(), [](double v) { return v > 0.0; });
+        escape_.observe(position, state.v <= 0.02 && window.vMax > 0.0 && layerCap > 0.0 &&
+                                      stage.windowZone != DangerZone::Extreme && !sample_v_.empty() && !forward);
         has_previous_ = !sample_v_.empty();
         if (sample_v_.empty())
         {
@@ -442,6 +485,8 @@ namespace bgonav::dwa
         if (config_.yield_to_movers && stage.windowZone == DangerZone::Controllable && stage.danger.closing &&
             !sampling.evasive)
             best = yieldingChoice(state, best);
+        if (escape_.active())
+            best = escapeChoice(state);
         chosenCommand(state, best, out);
         return out;
     }

@@ -5,6 +5,7 @@
 #include <limits>
 #include <queue>
 #include <unordered_map>
+#include <utility>
 
 #include "bgonav/dwa/Geometry2D.h"
 
@@ -16,18 +17,6 @@ namespace bgonav::dwa
         constexpr double kAtRest = 1e-6;      // m/s: slower counts as standing still
         constexpr int kSpeedLevels = 4;       // speed classes of the duplicate test
         constexpr int kMaxCellsPerSide = 64;  // the automatic cell grows rather than the grid
-        constexpr std::size_t kMaxExpansions = 10000;
-
-        /** One search state: in `cell` within its safe interval `interval` from `time` on, at `speed`. */
-        struct Node
-        {
-            int cell;
-            int interval;
-            double time;       ///< arrival in the cell
-            double departure;  ///< when the move into this cell began (after any wait in the parent)
-            double speed;
-            int parent;
-        };
 
         /** The time of a move of length d that changes the speed from v0 to v1 at a constant rate. */
         double moveTime(double d, double v0, double v1, double accel)
@@ -120,6 +109,7 @@ namespace bgonav::dwa
         std::size_t instants = 0;
         for (const MoverForecast &m : movers)
             instants = std::max(instants, m.boxes.size());
+        forecast_end_ = 0.0;
         if (instants == 0)
         {
             for (int c = 0; c < cells; ++c)
@@ -127,6 +117,7 @@ namespace bgonav::dwa
             return;
         }
         const double step = movers.front().step;
+        forecast_end_ = static_cast<double>(instants - 1) * step;
         // unsafe[c * instants + k]: some mover's box at instant k comes too near the cell's centre.
         std::vector<unsigned char> unsafe(static_cast<std::size_t>(cells) * instants, 0);
         std::vector<unsigned char> touched(static_cast<std::size_t>(cells), 0);
@@ -168,24 +159,101 @@ namespace bgonav::dwa
                 intervals_[c].push_back({0.0, kInf});
                 continue;
             }
-            const unsigned char *row = &unsafe[static_cast<std::size_t>(c) * instants];
-            std::size_t k = 0;
-            while (k < instants)
-            {
-                while (k < instants && row[k])
-                    ++k;
-                if (k == instants)
-                    break;
-                const std::size_t first = k;
-                while (k < instants && !row[k])
-                    ++k;
-                // Safe from one instant after the last unsafe one (the box may be near until then) to the
-                // instant before the next unsafe one; the last instant holds for ever.
-                const double begin = first == 0 ? 0.0 : first * step;
-                const double end = k == instants ? kInf : (k - 1) * step;
-                intervals_[c].push_back({begin, end});
-            }
+            appendSafeRuns(&unsafe[static_cast<std::size_t>(c) * instants], instants, step, intervals_[c]);
         }
+    }
+
+    void SpaceTimePlanner::appendSafeRuns(const unsigned char *unsafe, std::size_t instants, double step,
+                                          std::vector<Interval> &out)
+    {
+        std::size_t k = 0;
+        while (k < instants)
+        {
+            while (k < instants && unsafe[k])
+                ++k;
+            if (k == instants)
+                break;
+            const std::size_t first = k;
+            while (k < instants && !unsafe[k])
+                ++k;
+            // Safe from one instant after the last unsafe one (the box may be near until then) to the
+            // instant before the next unsafe one; the last instant holds for ever.
+            const double begin = first == 0 ? 0.0 : first * step;
+            const double end = k == instants ? kInf : (k - 1) * step;
+            out.push_back({begin, end});
+        }
+    }
+
+    void SpaceTimePlanner::computeReachability(int goalCell)
+    {
+        // Dijkstra from the target over the statically free cells (8-neighbours): the static grid distance,
+        // a lower bound of the way any timed plan still has to go.
+        const int cells = nx_ * ny_;
+        to_goal_.assign(static_cast<std::size_t>(cells), kInf);
+        using Entry = std::pair<double, int>;
+        std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+        to_goal_[goalCell] = 0.0;
+        open.push({0.0, goalCell});
+        while (!open.empty())
+        {
+            const auto [d, cell] = open.top();
+            open.pop();
+            if (d > to_goal_[cell])
+                continue;
+            const int ci = cell % nx_, cj = cell / nx_;
+            for (int dj = -1; dj <= 1; ++dj)
+                for (int di = -1; di <= 1; ++di)
+                {
+                    const int ni = ci + di, nj = cj + dj;
+                    if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nx_ || nj >= ny_)
+                        continue;
+                    const int next = nj * nx_ + ni;
+                    const double nd = d + cell_ * std::sqrt(static_cast<double>(di * di + dj * dj));
+                    if (free_[next] && nd < to_goal_[next])
+                    {
+                        to_goal_[next] = nd;
+                        open.push({nd, next});
+                    }
+                }
+        }
+        // Past the forecast's last instant nothing changes any more: from then on the target is reached only
+        // through cells whose last safe interval lasts for ever, connected to a target safe for ever.
+        final_reach_.assign(static_cast<std::size_t>(cells), 0);
+        auto forever = [&](int cell) { return !intervals_[cell].empty() && intervals_[cell].back().end == kInf; };
+        if (!forever(goalCell))
+            return;
+        std::vector<int> stack{goalCell};
+        final_reach_[goalCell] = 1;
+        while (!stack.empty())
+        {
+            const int cell = stack.back();
+            stack.pop_back();
+            const int ci = cell % nx_, cj = cell / nx_;
+            for (int dj = -1; dj <= 1; ++dj)
+                for (int di = -1; di <= 1; ++di)
+                {
+                    const int ni = ci + di, nj = cj + dj;
+                    if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nx_ || nj >= ny_)
+                        continue;
+                    const int next = nj * nx_ + ni;
+                    if (free_[next] && !final_reach_[next] && forever(next))
+                    {
+                        final_reach_[next] = 1;
+                        stack.push_back(next);
+                    }
+                }
+        }
+    }
+
+    double SpaceTimePlanner::unhinderedTime(double distance, double speed) const
+    {
+        // Accelerate at max_accel up to max_speed, then cruise: the fastest way over the static grid distance.
+        const double vmax = config_.max_speed, accel = config_.max_accel;
+        const double v0 = std::clamp(speed, 0.0, vmax);
+        const double rampLength = (vmax * vmax - v0 * v0) / (2.0 * accel);
+        if (distance <= rampLength)
+            return (std::sqrt(v0 * v0 + 2.0 * accel * distance) - v0) / accel;
+        return (vmax - v0) / accel + (distance - rampLength) / vmax;
     }
 
     SpaceTimePlan SpaceTimePlanner::plan(const Eigen::Vector2d &start, double speed, const Eigen::Vector2d &target,
@@ -199,36 +267,71 @@ namespace bgonav::dwa
         auto &startIntervals = intervals_[startCell];
         if (startIntervals.empty() || startIntervals.front().begin > 0.0)
             startIntervals.insert(startIntervals.begin(), {0.0, 0.0});
+        computeReachability(goalCell);
+        const double vmax = config_.max_speed;
+        speed = std::clamp(speed, 0.0, vmax);
+        result.unhinderedArrival = unhinderedTime(to_goal_[startCell], speed);
 
+        // The last moment an arrival in the target's cell can still be held there for spacetime_goal_hold: no
+        // state that cannot reach the target by then (at full speed over the static distance) is searched.
+        double deadline = -kInf;
+        for (const Interval &i : intervals_[goalCell])
+            if (i.end - i.begin >= config_.spacetime_goal_hold)
+                deadline = std::max(deadline, i.end - config_.spacetime_goal_hold);
+        deadline = std::min(deadline, 4.0 * config_.spacetime_horizon);
+        if (!std::isfinite(result.unhinderedArrival) || result.unhinderedArrival > deadline)
+            return result;  // walled off from the target, or the target is never safe for long enough
+
+        std::vector<SearchNode> nodes;
+        nodes.push_back({startCell, 0, 0.0, 0.0, speed, -1});
+        const int goal = search(goalCell, deadline, nodes, result.expansions);
+        if (goal < 0)
+            return result;
+        std::vector<int> chain;
+        for (int i = goal; i >= 0; i = nodes[i].parent)
+            chain.push_back(i);
+        std::reverse(chain.begin(), chain.end());
+        result.found = true;
+        result.waypoints.push_back({start, 0.0});
+        for (std::size_t i = 1; i < chain.size(); ++i)
+        {
+            const SearchNode &n = nodes[chain[i]];
+            const Eigen::Vector2d from = result.waypoints.back().position;
+            if (n.departure > result.waypoints.back().time + 1e-9)
+                result.waypoints.push_back({from, n.departure});  // a wait
+            const Eigen::Vector2d to = i + 1 == chain.size() ? target : centreOf(n.cell);
+            result.waypoints.push_back({to, n.time});
+        }
+        if (chain.size() == 1)
+            result.waypoints.push_back({target, 0.0});
+        return result;
+    }
+
+    int SpaceTimePlanner::search(int goalCell, double deadline, std::vector<SearchNode> &nodes, std::size_t &expansions) const
+    {
         const double vmax = config_.max_speed, accel = config_.max_accel;
         auto level = [&](double v) { return static_cast<int>(std::lround(v / vmax * kSpeedLevels)); };
-        auto heuristic = [&](int cell) { return (centreOf(cell) - centreOf(goalCell)).norm() / vmax; };
-        std::vector<Node> nodes;
-        nodes.push_back({startCell, 0, 0.0, 0.0, std::clamp(speed, 0.0, vmax), -1});
+        // Admissible: no plan covers the static grid distance faster than at full speed.
+        auto heuristic = [&](int cell) { return to_goal_[cell] / vmax; };
         std::unordered_map<long long, double> best;  // (cell, interval, speed level) -> earliest arrival
         auto key = [&](int cell, int interval, double v) {
             return (static_cast<long long>(cell) * 1024 + interval) * (kSpeedLevels + 1) + level(v);
         };
         using Entry = std::pair<double, int>;  // (f, node)
         std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-        open.push({heuristic(startCell), 0});
-        best[key(startCell, 0, nodes[0].speed)] = 0.0;
-        int goal = -1;
-        const double latest = 4.0 * config_.spacetime_horizon;
-        while (!open.empty() && result.expansions < kMaxExpansions)
+        open.push({heuristic(nodes[0].cell), 0});
+        best[key(nodes[0].cell, 0, nodes[0].speed)] = 0.0;
+        while (!open.empty() && expansions < kMaxExpansions)
         {
             const int index = open.top().second;
             open.pop();
-            const Node node = nodes[index];
+            const SearchNode node = nodes[index];
             if (best[key(node.cell, node.interval, node.speed)] < node.time)
                 continue;  // superseded by an earlier arrival
-            ++result.expansions;
+            ++expansions;
             const Interval here = intervals_[node.cell][node.interval];
             if (node.cell == goalCell && here.end - node.time >= config_.spacetime_goal_hold)
-            {
-                goal = index;
-                break;
-            }
+                return index;
             const int ci = node.cell % nx_, cj = node.cell / nx_;
             const bool atRest = node.speed <= kAtRest;
             for (int dj = -1; dj <= 1; ++dj)
@@ -238,8 +341,8 @@ namespace bgonav::dwa
                     if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nx_ || nj >= ny_)
                         continue;
                     const int next = nj * nx_ + ni;
-                    if (!free_[next])
-                        continue;
+                    if (!std::isfinite(to_goal_[next]))
+                        continue;  // statically blocked, or walled off from the target
                     const double d = cell_ * std::sqrt(static_cast<double>(di * di + dj * dj));
                     const double v0 = node.speed;
                     const double faster = std::min(vmax, std::sqrt(v0 * v0 + 2.0 * accel * d));
@@ -265,10 +368,14 @@ namespace bgonav::dwa
                                     continue;
                                 departure = target.begin - half;
                             }
-                            if (departure + half > here.end || departure + duration > target.end ||
-                                departure + duration > latest)
-                                continue;
                             const double arrival = departure + duration;
+                            if (departure + half > here.end || arrival > target.end ||
+                                arrival + heuristic(next) > deadline)
+                                continue;
+                            // Past the forecast's end the movers stand still: a cell from which the target
+                            // cannot then be reached is a dead end.
+                            if (arrival >= forecast_end_ && !final_reach_[next])
+                                continue;
                             const long long k = key(next, n, v1);
                             const auto found = best.find(k);
                             if (found != best.end() && found->second <= arrival)
@@ -280,26 +387,6 @@ namespace bgonav::dwa
                     }
                 }
         }
-        if (goal < 0)
-            return result;
-
-        std::vector<int> chain;
-        for (int i = goal; i >= 0; i = nodes[i].parent)
-            chain.push_back(i);
-        std::reverse(chain.begin(), chain.end());
-        result.found = true;
-        result.waypoints.push_back({start, 0.0});
-        for (std::size_t i = 1; i < chain.size(); ++i)
-        {
-            const Node &n = nodes[chain[i]];
-            const Eigen::Vector2d from = result.waypoints.back().position;
-            if (n.departure > result.waypoints.back().time + 1e-9)
-                result.waypoints.push_back({from, n.departure});  // a wait
-            const Eigen::Vector2d to = i + 1 == chain.size() ? target : centreOf(n.cell);
-            result.waypoints.push_back({to, n.time});
-        }
-        if (chain.size() == 1)
-            result.waypoints.push_back({target, 0.0});
-        return result;
+        return -1;
     }
 }  // namespace bgonav::dwa

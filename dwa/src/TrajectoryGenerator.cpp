@@ -11,6 +11,8 @@ namespace bgonav::dwa
     {
         // Bilinear interpolation of a 1-Lipschitz grid can change by up to sqrt(2) per metre.
         constexpr double kLipschitz = 1.4142135623730951;
+        // m: how much nearer than its start a UAV inside the collision margin may not come (numerical slack).
+        constexpr double kEscapeSlack = 1e-3;
 
         /** One sub-step h of the braking that canStopFrom and canStopAmongMovers both follow: speed down by dv
             (to 0 at most), yaw rate toward 0 by dw, then the pose integrated at the new rates. */
@@ -80,6 +82,10 @@ namespace bgonav::dwa
         double rotC = 1.0, rotS = 0.0, rotW = 0.0;  // cached rotation by w*h
         poses[0] = {x, y, theta};
 
+        // A UAV already nearer a static obstacle than the margin (pushed there by an evasion, or by the field's
+        // interpolation) may turn on the spot and move away: only a pose nearer than where it starts fails.
+        const double floor = std::min(config_.collision_margin,
+                                      statics_->distance(Eigen::Vector3d(x, y, 0.0)) - radius - kEscapeSlack);
         double minClearance = cap_;
         // Static clearance lower bound, carried forward between queries.
         double lastQuery = -1.0;
@@ -112,7 +118,7 @@ namespace bgonav::dwa
             if (lastQuery < 0.0 || lastQuery - kLipschitz * travelled <= cap_ + halfStep)
             {
                 const double clearance = statics_->distance(Eigen::Vector3d(x, y, 0.0)) - radius;
-                if (clearance <= config_.collision_margin + halfStep)
+                if (clearance <= floor + halfStep)
                 {
                     trajectory.poses.resize(static_cast<std::size_t>(k) + 1);
                     trajectory.minClearance = 0.0;
@@ -142,7 +148,7 @@ namespace bgonav::dwa
         trajectory.minClearance = minClearance;
         if (!config_.safe_stop)
             return true;
-        if (!canStopFrom(x, y, theta, v, w))
+        if (!canStopFrom(x, y, theta, v, w, floor))
             return false;
         return !config_.safe_stop_movers || movers.empty() ||
                canStopAmongMovers(x, y, theta, v, w, steps_ * h, movers);
@@ -212,7 +218,7 @@ namespace bgonav::dwa
         return true;
     }
 
-    bool TrajectoryGenerator::canStopFrom(double x, double y, double theta, double v, double w) const
+    bool TrajectoryGenerator::canStopFrom(double x, double y, double theta, double v, double w, double floor) const
     {
         // Brake along the rollout's continuation until standing still; the moving obstacles are not
         // predicted this far ahead. First, in sub-steps, while the yaw rate ramps to 0.
@@ -220,7 +226,7 @@ namespace bgonav::dwa
         const double brake = config_.effectiveBrakeDecel();
         const double dv = brake * h;
         const double dw = config_.max_yaw_accel * h;
-        const double margin = config_.collision_margin;
+        const double margin = floor;
         const double radius = config_.radius;
         double lastQuery = -1.0, travelled = 0.0;
         while (v > 0.0 && w != 0.0)

@@ -63,3 +63,33 @@ TEST(SpaceTimeLayer, WaitsForTheGapAtACrossingAndGoes)
     }
     EXPECT_TRUE(waited);
 }
+
+// The pocket of a generated layout (t4-like 38, run seed 4): the UAV came to rest beside a block's corner, its
+// side 0.1 m from it, facing down the block's flank toward its sub-goal. Every forward rollout would scrape the
+// corner and turning on the spot is all that is admissible, so the DWA stood there for the rest of the run. The
+// escape turns it out of the pocket and it flies on among the layout's four shuttles.
+TEST(SpaceTimeLayer, LeavesAPocketBesideABlockCorner)
+{
+    // The blocks and the map's edges, which the controller sees as walls 0.45 m beyond them.
+    BoxClearance world({{7.22, 5.58, 8.30, 6.15},
+                        {8.15, 2.12, 9.03, 3.02},
+                        {-5.0, -5.0, 15.0, -0.45},
+                        {-5.0, 10.45, 15.0, 15.0},
+                        {-5.0, -5.0, -0.45, 15.0},
+                        {10.63, -5.0, 15.0, 15.0}});
+    const std::vector<Shuttle> shuttles{{{5.96, 5.52}, {5.96, 8.85}, 0.64, 0.40, 0.985},
+                                        {{3.16, 2.23}, {0.69, 4.55}, 0.82, 0.48, 0.089},
+                                        {{6.53, 4.80}, {1.22, 4.80}, 0.77, 0.41, 0.537},
+                                        {{4.71, 3.19}, {4.71, 9.36}, 0.79, 0.41, 0.425}};
+    DwaController controller(t4(), world);
+    controller.setKeyPoints({{0.89, 0.66}});
+    UavState start;
+    start.x = 8.52;
+    start.y = 6.42;
+    start.heading = -1.27;
+    const ShuttleRun run = bgonav::dwa::test::flyAmongShuttles(controller, start, shuttles, 120.0);
+    EXPECT_TRUE(run.reached);
+    EXPECT_GT(run.minDistance, 0.0);
+    for (const UavState &s : run.states)
+        EXPECT_GT(bgonav::dwa::test::discToRects(world, s.x, s.y, 0.25), 0.0);
+}

@@ -106,7 +106,64 @@ TEST(SpaceTimePlanner, FindsNothingWhenTheTargetIsNeverFree)
     SpaceTimePlanner planner(c, world);
     const SpaceTimePlan plan = planner.plan({0.0, 0.0}, 0.0, {6.0, 0.0}, forecastsOf(c, {s}));
     EXPECT_FALSE(plan.found);
+    // No interval of the target lasts the goal hold: the search gives up before expanding anything.
+    EXPECT_EQ(plan.expansions, 0u);
+}
+
+// The bound of a search without solution: a target walled off by statics is known unreachable from the static
+// grid distance alone, so not one state is expanded (an unbounded search expands every state it can reach).
+TEST(SpaceTimePlanner, StopsAtOnceWhenTheTargetIsWalledOff)
+{
+    const Config c = t4Config();
+    BoxClearance world({{4.0, -2.0, 8.0, -1.2}, {4.0, 1.2, 8.0, 2.0}, {4.0, -2.0, 4.8, 2.0}, {7.2, -2.0, 8.0, 2.0}});
+    SpaceTimePlanner planner(c, world);
+    const Shuttle s{{2.0, -3.0}, {2.0, 3.0}, 0.8, 0.5, 0.0};
+    const SpaceTimePlan plan = planner.plan({0.0, 0.0}, 0.0, {6.0, 0.0}, forecastsOf(c, {s}));
+    EXPECT_FALSE(plan.found);
+    EXPECT_EQ(plan.expansions, 0u);
+    EXPECT_TRUE(std::isinf(plan.unhinderedArrival));
+}
+
+// A target safe only until some time that the UAV cannot reach by then even at full speed: nothing to search.
+TEST(SpaceTimePlanner, StopsAtOnceWhenTheTargetCannotBeReachedWhileItIsSafe)
+{
+    Config c = t4Config();
+    BoxClearance world;
+    // A mover parked on nothing until 3 s, then standing on the target for ever (the last instant holds).
+    MoverForecast parked;
+    parked.step = c.spacetime_step;
+    const auto count = static_cast<std::size_t>(std::ceil(c.spacetime_horizon / c.spacetime_step)) + 1;
+    for (std::size_t k = 0; k < count; ++k)
+    {
+        ForecastBox b;
+        b.centre = k * parked.step < 3.0 ? Eigen::Vector2d(20.0, 20.0) : Eigen::Vector2d(10.0, 0.0);
+        b.halfSize = Eigen::Vector2d::Constant(1.0);
+        parked.boxes.push_back(b);
+    }
+    SpaceTimePlanner planner(c, world);
+    const SpaceTimePlan plan = planner.plan({0.0, 0.0}, 0.0, {10.0, 0.0}, {parked});
+    EXPECT_FALSE(plan.found);
+    EXPECT_EQ(plan.expansions, 0u);
+    // 10 m from rest at 0.2 m/s^2 take sqrt(2 * 10 / 0.2) = 10 s.
+    EXPECT_NEAR(plan.unhinderedArrival, 10.0, 1.0);
+}
+
+// A corridor closed for ever by a parked mover: no state past the forecast's end is searched (from then on the
+// movers stand still and the target is cut off), so the search ends well inside its budget.
+TEST(SpaceTimePlanner, GivesUpWithinTheForecastWhenTheWayIsClosedForEver)
+{
+    const Config c = t4Config();
+    BoxClearance world({{-20.0, 1.5, 20.0, 3.0}, {-20.0, -3.0, 20.0, -1.5}});  // a corridor 3 m wide along x
+    MoverForecast parked;
+    parked.step = c.spacetime_step;
+    const auto count = static_cast<std::size_t>(std::ceil(c.spacetime_horizon / c.spacetime_step)) + 1;
+    parked.boxes.assign(count, ForecastBox{Eigen::Vector2d(5.0, 0.0), Eigen::Vector2d(0.5, 1.5)});
+    SpaceTimePlanner planner(c, world);
+    const SpaceTimePlan plan = planner.plan({0.0, 0.0}, 0.0, {10.0, 0.0}, {parked});
+    EXPECT_FALSE(plan.found);
     EXPECT_GT(plan.expansions, 0u);
+    EXPECT_LT(plan.expansions, SpaceTimePlanner::kMaxExpansions);
+    EXPECT_TRUE(std::isfinite(plan.unhinderedArrival));
 }
 
 TEST(SpaceTimePlanner, AMovingStartKeepsItsSpeedBounds)

@@ -7,6 +7,7 @@
 #include "bgonav/dwa/DangerGovernor.h"
 #include "bgonav/dwa/LocalPlanner.h"
 #include "bgonav/dwa/SpaceTimePlanner.h"
+#include "bgonav/dwa/StaticEscape.h"
 #include "bgonav/dwa/TrajectoryGenerator.h"
 
 namespace bgonav::dwa
@@ -94,6 +95,9 @@ namespace bgonav::dwa
         /** \brief Config::yield_to_movers: best when its rollout ends nearer the sub-goal than the UAV is,
             else the admissible sample with the lowest v (then the lowest |w|). */
         std::size_t yieldingChoice(const UavState &state, std::size_t best);
+        /** \brief While escaping a pocket (StaticEscape): the admissible sample that ends facing the escape
+            point best, then nearest it. */
+        std::size_t escapeChoice(const UavState &state);
         /** \brief Sub-steps of the last plan's hold phase left after one more control period. */
         int remainingHold() const;
 
@@ -110,12 +114,14 @@ namespace bgonav::dwa
         SpaceTimePlanner spacetime_;
         SpaceTimePlan plan_;
         bool plan_hindered_{false};  ///< the plan arrives later than it would without movers
+        bool plan_detour_{false};    ///< the straight way to the sub-goal was statically blocked when planned
         std::vector<MoverForecast> plan_forecasts_;
         std::size_t steps_taken_{0};  ///< control steps since reset(): the controller's clock is steps x dt
         double plan_time_{-1.0};      ///< controller time of the last search (< 0: none yet)
         std::size_t plan_sub_goal_{0};
         Eigen::Vector2d plan_target_{Eigen::Vector2d::Zero()};
         Eigen::Vector2d origin_{Eigen::Vector2d::Zero()};  ///< where the UAV was when it took its first key point
+        StaticEscape escape_;  ///< out of a pocket by a static obstacle (a DWA local minimum)
         // The least-bad rejected candidate (latest first contact, then slowest), for least_bad_fallback.
         int fallback_rank_{-1};
         double fallback_v_{0.0};

@@ -25,6 +25,10 @@ namespace bgonav::dwa
         bool found{false};
         std::vector<TimedWaypoint> waypoints;
         std::size_t expansions{0};  ///< search states expanded (the cost of the plan)
+        /** \brief The arrival without movers: the static grid distance to the target at full acceleration up to
+            max_speed (infinite when the target is walled off); how much later arrival() is is what the movers
+            cost. Set whether or not a plan was found. */
+        double unhinderedArrival{0.0};
 
         /** \brief Where the plan is at time t (clamped to its first and last waypoint). */
         Eigen::Vector2d positionAt(double t) const;
@@ -66,6 +70,9 @@ namespace bgonav::dwa
         /** \brief The grid's cell size for a region of the given extent (Config::spacetime_cell, or automatic). */
         double cellSize(double extent) const;
 
+        /** \brief The most states one search expands; a search that reaches it fails. */
+        static constexpr std::size_t kMaxExpansions = 10000;
+
     private:
         struct Interval
         {
@@ -73,8 +80,24 @@ namespace bgonav::dwa
             double end;  ///< +inf when safe to the end of the forecast
         };
 
+        /** One search state: in `cell` within its safe interval `interval` from `time` on, at `speed`. */
+        struct SearchNode
+        {
+            int cell;
+            int interval;
+            double time;       ///< arrival in the cell
+            double departure;  ///< when the move into this cell began (after any wait in the parent)
+            double speed;
+            int parent;
+        };
+
         void buildGrid(const Eigen::Vector2d &start, const Eigen::Vector2d &target);
         void computeIntervals(const std::vector<MoverForecast> &movers);
+        static void appendSafeRuns(const unsigned char *unsafe, std::size_t instants, double step,
+                                   std::vector<Interval> &out);
+        void computeReachability(int goalCell);
+        int search(int goalCell, double deadline, std::vector<SearchNode> &nodes, std::size_t &expansions) const;
+        double unhinderedTime(double distance, double speed) const;
         int cellOf(const Eigen::Vector2d &p) const;
         Eigen::Vector2d centreOf(int cell) const;
 
@@ -86,5 +109,8 @@ namespace bgonav::dwa
         int ny_{0};
         std::vector<bool> free_;
         std::vector<std::vector<Interval>> intervals_;  ///< per cell, sorted
+        double forecast_end_{0.0};                      ///< time of the forecast's last instant
+        std::vector<double> to_goal_;                   ///< per cell, static grid distance to the target (m)
+        std::vector<unsigned char> final_reach_;        ///< per cell, target reachable once the movers stand still
     };
 }  // namespace bgonav::dwa

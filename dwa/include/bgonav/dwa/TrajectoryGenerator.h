@@ -52,8 +52,13 @@ namespace bgonav::dwa
 
         /** \brief The safe-velocity condition (thesis V_s, v <= sqrt(2 D a_b), taken literally as "can
             still stop"): braking at brake_decel from (x, y, theta, v, w), yaw rate ramped to 0, reaches
-            standstill without touching a static obstacle. */
-        bool canStopFrom(double x, double y, double theta, double v, double w) const;
+            standstill without touching a static obstacle (its clearance stays above the collision margin). */
+        bool canStopFrom(double x, double y, double theta, double v, double w) const
+        {
+            return canStopFrom(x, y, theta, v, w, config_.collision_margin);
+        }
+        /** \brief The same with the clearance kept above `floor` (below the margin for a UAV inside it). */
+        bool canStopFrom(double x, double y, double theta, double v, double w, double floor) const;
 
         /** \brief With safe_stop_movers: the same braking, started at time t0, also stays clear of the movers'
             forecast at each instant, and the standstill pose stays clear of it for Config::stop_dwell seconds
