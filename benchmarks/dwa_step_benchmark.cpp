@@ -90,19 +90,17 @@ namespace
                    sum / times.size(), cpu[cpu.size() / 2], candidates / steps, admissible / steps};
     }
     /** One search of the space-time layer (SpaceTimePlanner::plan, forecast included) from random free states
-        to a target `reach` metres away, among the two movers with their tracks known; median and max ms. */
+        to a target `reach` metres away, among the two movers as a tracker that has seen nothing yet forecasts them
+        (fanning out); median and max ms, and the same over the searches that found nothing. */
     void replanRow(const std::string &label, const Config &config, const ClearanceSource &source, const World &world,
-                   double reach, int plans, bool tracksKnown = true)
+                   double reach, int plans)
     {
         SpaceTimePlanner planner(config, source);
         MoverTracker tracker(config);
         std::mt19937_64 rng(7);
         std::uniform_real_distribution<double> ux(1.0, 99.0), ua(-M_PI, M_PI), uv(0.0, config.max_speed);
-        // Without ids the tracker cannot learn a track: each mover may reverse at any instant, so its forecast
-        // fans out along its line (what the controller sees before it has watched a mover turn).
-        const int id = tracksKnown ? 0 : -1;
-        const std::vector<PerceivedObstacle> movers{{{27.5, 17.5}, {2.5, 2.5}, {0.0, 2.0}, id},
-                                                    {{62.5, 72.5}, {2.5, 2.5}, {2.0, 0.0}, tracksKnown ? 1 : -1}};
+        const std::vector<PerceivedObstacle> movers{{{27.5, 17.5}, {2.5, 2.5}, {0.0, 2.0}, 0},
+                                                    {{62.5, 72.5}, {2.5, 2.5}, {2.0, 0.0}, 1}};
         const auto instants = static_cast<std::size_t>(std::ceil(config.spacetime_horizon / config.spacetime_step)) + 1;
         std::vector<double> times;
         std::size_t found = 0, expansions = 0, mostExpansions = 0;
@@ -193,8 +191,5 @@ int main(int argc, char **argv)
     replanRow("T5 limits, target 10 m away", eaT5, field, world, 10.0, plans);
     replanRow("T5 limits, target 30 m away", eaT5, field, world, 30.0, plans);
     replanRow("T4 limits, target 10 m away", eaT4, field, world, 10.0, plans);
-    replanRow("T5 limits, target 10 m away, tracks not learnt", eaT5, field, world, 10.0, plans, false);
-    replanRow("T5 limits, target 30 m away, tracks not learnt", eaT5, field, world, 30.0, plans, false);
-    replanRow("T4 limits, target 10 m away, tracks not learnt", eaT4, field, world, 10.0, plans, false);
     return 0;
 }

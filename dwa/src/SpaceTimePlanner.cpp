@@ -200,21 +200,14 @@ namespace bgonav::dwa
             open.pop();
             if (d > to_goal_[cell])
                 continue;
-            const int ci = cell % nx_, cj = cell / nx_;
-            for (int dj = -1; dj <= 1; ++dj)
-                for (int di = -1; di <= 1; ++di)
+            forEachNeighbour(cell, [&](int next, double step) {
+                const double nd = d + step;
+                if (free_[next] && nd < to_goal_[next])
                 {
-                    const int ni = ci + di, nj = cj + dj;
-                    if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nx_ || nj >= ny_)
-                        continue;
-                    const int next = nj * nx_ + ni;
-                    const double nd = d + cell_ * std::sqrt(static_cast<double>(di * di + dj * dj));
-                    if (free_[next] && nd < to_goal_[next])
-                    {
-                        to_goal_[next] = nd;
-                        open.push({nd, next});
-                    }
+                    to_goal_[next] = nd;
+                    open.push({nd, next});
                 }
+            });
         }
         // Past the forecast's last instant nothing changes any more: from then on the target is reached only
         // through cells whose last safe interval lasts for ever, connected to a target safe for ever.
@@ -228,20 +221,13 @@ namespace bgonav::dwa
         {
             const int cell = stack.back();
             stack.pop_back();
-            const int ci = cell % nx_, cj = cell / nx_;
-            for (int dj = -1; dj <= 1; ++dj)
-                for (int di = -1; di <= 1; ++di)
+            forEachNeighbour(cell, [&](int next, double) {
+                if (free_[next] && !final_reach_[next] && forever(next))
                 {
-                    const int ni = ci + di, nj = cj + dj;
-                    if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nx_ || nj >= ny_)
-                        continue;
-                    const int next = nj * nx_ + ni;
-                    if (free_[next] && !final_reach_[next] && forever(next))
-                    {
-                        final_reach_[next] = 1;
-                        stack.push_back(next);
-                    }
+                    final_reach_[next] = 1;
+                    stack.push_back(next);
                 }
+            });
         }
     }
 
@@ -332,60 +318,52 @@ namespace bgonav::dwa
             const Interval here = intervals_[node.cell][node.interval];
             if (node.cell == goalCell && here.end - node.time >= config_.spacetime_goal_hold)
                 return index;
-            const int ci = node.cell % nx_, cj = node.cell / nx_;
             const bool atRest = node.speed <= kAtRest;
-            for (int dj = -1; dj <= 1; ++dj)
-                for (int di = -1; di <= 1; ++di)
+            forEachNeighbour(node.cell, [&](int next, double d) {
+                if (!std::isfinite(to_goal_[next]))
+                    return;  // statically blocked, or walled off from the target
+                const double v0 = node.speed;
+                const double faster = std::min(vmax, std::sqrt(v0 * v0 + 2.0 * accel * d));
+                const double slower = std::sqrt(std::max(0.0, v0 * v0 - 2.0 * accel * d));
+                const double options[3] = {faster, atRest ? 0.0 : std::min(v0, vmax), slower};
+                for (int o = 0; o < 3; ++o)
                 {
-                    const int ni = ci + di, nj = cj + dj;
-                    if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nx_ || nj >= ny_)
+                    const double v1 = options[o];
+                    if ((o > 0 && level(v1) == level(options[0])) || (o == 2 && level(v1) == level(options[1])))
                         continue;
-                    const int next = nj * nx_ + ni;
-                    if (!std::isfinite(to_goal_[next]))
-                        continue;  // statically blocked, or walled off from the target
-                    const double d = cell_ * std::sqrt(static_cast<double>(di * di + dj * dj));
-                    const double v0 = node.speed;
-                    const double faster = std::min(vmax, std::sqrt(v0 * v0 + 2.0 * accel * d));
-                    const double slower = std::sqrt(std::max(0.0, v0 * v0 - 2.0 * accel * d));
-                    const double options[3] = {faster, atRest ? 0.0 : std::min(v0, vmax), slower};
-                    for (int o = 0; o < 3; ++o)
+                    const double duration = moveTime(d, v0, v1, accel);
+                    const double half = 0.5 * duration;
+                    const auto &there = intervals_[next];
+                    for (int n = 0; n < static_cast<int>(there.size()); ++n)
                     {
-                        const double v1 = options[o];
-                        if ((o > 0 && level(v1) == level(options[0])) || (o == 2 && level(v1) == level(options[1])))
-                            continue;
-                        const double duration = moveTime(d, v0, v1, accel);
-                        const double half = 0.5 * duration;
-                        const auto &there = intervals_[next];
-                        for (int n = 0; n < static_cast<int>(there.size()); ++n)
+                        const Interval &target = there[n];
+                        // Leave now, or (at rest) wait in this cell until the neighbour is safe by the time
+                        // the UAV crosses into it; in its cell until half way, in the neighbour from then on.
+                        double departure = node.time;
+                        if (target.begin > departure + half)
                         {
-                            const Interval &target = there[n];
-                            // Leave now, or (at rest) wait in this cell until the neighbour is safe by the time
-                            // the UAV crosses into it; in its cell until half way, in the neighbour from then on.
-                            double departure = node.time;
-                            if (target.begin > departure + half)
-                            {
-                                if (!atRest)
-                                    continue;
-                                departure = target.begin - half;
-                            }
-                            const double arrival = departure + duration;
-                            if (departure + half > here.end || arrival > target.end ||
-                                arrival + heuristic(next) > deadline)
+                            if (!atRest)
                                 continue;
-                            // Past the forecast's end the movers stand still: a cell from which the target
-                            // cannot then be reached is a dead end.
-                            if (arrival >= forecast_end_ && !final_reach_[next])
-                                continue;
-                            const long long k = key(next, n, v1);
-                            const auto found = best.find(k);
-                            if (found != best.end() && found->second <= arrival)
-                                continue;
-                            best[k] = arrival;
-                            nodes.push_back({next, n, arrival, departure, v1, index});
-                            open.push({arrival + heuristic(next), static_cast<int>(nodes.size()) - 1});
+                            departure = target.begin - half;
                         }
+                        const double arrival = departure + duration;
+                        if (departure + half > here.end || arrival > target.end ||
+                            arrival + heuristic(next) > deadline)
+                            continue;
+                        // Past the forecast's end the movers stand still: a cell from which the target
+                        // cannot then be reached is a dead end.
+                        if (arrival >= forecast_end_ && !final_reach_[next])
+                            continue;
+                        const long long k = key(next, n, v1);
+                        const auto found = best.find(k);
+                        if (found != best.end() && found->second <= arrival)
+                            continue;
+                        best[k] = arrival;
+                        nodes.push_back({next, n, arrival, departure, v1, index});
+                        open.push({arrival + heuristic(next), static_cast<int>(nodes.size()) - 1});
                     }
                 }
+            });
         }
         return -1;
     }

@@ -99,6 +99,20 @@ namespace bgonav::dwa
         int search(int goalCell, double deadline, std::vector<SearchNode> &nodes, std::size_t &expansions) const;
         double unhinderedTime(double distance, double speed) const;
         int cellOf(const Eigen::Vector2d &p) const;
+        /** Calls f(neighbour, distance) for each of the up to eight grid neighbours of `cell`. */
+        template <class F>
+        void forEachNeighbour(int cell, F &&f) const
+        {
+            const int ci = cell % nx_, cj = cell / nx_;
+            for (int dj = -1; dj <= 1; ++dj)
+                for (int di = -1; di <= 1; ++di)
+                {
+                    const int ni = ci + di, nj = cj + dj;
+                    if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= nx_ || nj >= ny_)
+                        continue;
+                    f(nj * nx_ + ni, cell_ * ((di == 0 || dj == 0) ? 1.0 : 1.4142135623730951));
+                }
+        }
         Eigen::Vector2d centreOf(int cell) const;
 
         Config config_;
