@@ -94,7 +94,8 @@ namespace bgonav::dwa
                 {"turn_speed_cap", &Config::turn_speed_cap},
                 {"least_bad_fallback", &Config::least_bad_fallback},
                 {"safe_stop_movers", &Config::safe_stop_movers},
-                {"spacetime_layer", &Config::spacetime_layer}};
+                {"spacetime_layer", &Config::spacetime_layer},
+                {"static_escape", &Config::static_escape}};
             return table;
         }
 
@@ -216,6 +217,7 @@ namespace bgonav::dwa
             c.safe_stop_movers = false;
             c.yield_to_movers = false;
             c.spacetime_layer = false;
+            c.static_escape = false;
             return c;
         }
         if (name == "apf")
@@ -225,6 +227,7 @@ namespace bgonav::dwa
             c.replan_advance = false;
             c.angular_change_weight = 0.0;
             c.spacetime_layer = false;
+            c.static_escape = false;
             return c;
         }
         throw InputError("", "local", "unknown local planner preset '" + name + "' (expected dwa, ea-dwa or apf)");

@@ -473,7 +473,7 @@ namespace bgonav::dwa
         // Stuck: at rest, free to move by every cap, and yet nothing but turning on the spot is admissible (with
         // nothing admissible at all the movers are the danger, and the fallback deals with it).
         const bool forward = std::any_of(sample_v_.begin(), sample_v_.end(), [](double v) { return v > 0.0; });
-        escape_.observe(position, state.v <= 0.02 && window.vMax > 0.0 && layerCap > 0.0 &&
+        escape_.observe(position, config_.static_escape && state.v <= 0.02 && window.vMax > 0.0 && layerCap > 0.0 &&
                                       stage.windowZone != DangerZone::Extreme && !sample_v_.empty() && !forward);
         has_previous_ = !sample_v_.empty();
         if (sample_v_.empty())

@@ -84,8 +84,9 @@ namespace bgonav::dwa
 
         // A UAV already nearer a static obstacle than the margin (pushed there by an evasion, or by the field's
         // interpolation) may turn on the spot and move away: only a pose nearer than where it starts fails.
-        const double floor = std::min(config_.collision_margin,
-                                      statics_->distance(Eigen::Vector3d(x, y, 0.0)) - radius - kEscapeSlack);
+        double floor = config_.collision_margin;
+        if (config_.static_escape)
+            floor = std::min(floor, statics_->distance(Eigen::Vector3d(x, y, 0.0)) - radius - kEscapeSlack);
         double minClearance = cap_;
         // Static clearance lower bound, carried forward between queries.
         double lastQuery = -1.0;

@@ -283,6 +283,17 @@ TEST(Config, SpaceTimeLayerIsOnInEaDwaOnlyAndItsKeysAreValidated)
     const std::vector<std::string> names = parameterNames();
     for (const char *key : {"stop_dwell", "spacetime_layer", "spacetime_cell", "spacetime_pad", "spacetime_horizon",
                             "spacetime_step", "spacetime_margin", "spacetime_replan", "spacetime_lookahead",
-                            "spacetime_goal_hold", "spacetime_slack"})
+                            "spacetime_goal_hold", "spacetime_slack", "static_escape"})
         EXPECT_NE(std::find(names.begin(), names.end(), key), names.end()) << key;
+}
+
+TEST(Config, StaticEscapeIsOnInEaDwaOnly)
+{
+    EXPECT_TRUE(makePreset("ea-dwa").static_escape);
+    EXPECT_FALSE(makePreset("dwa").static_escape);
+    EXPECT_FALSE(makePreset("apf").static_escape);
+    Config c = makePreset("ea-dwa");
+    applyParameters(c, {{"static_escape", "false"}});
+    EXPECT_FALSE(c.static_escape);
+    EXPECT_THROW(setParameter(c, "static_escape", "sometimes"), bgonav::InputError);
 }

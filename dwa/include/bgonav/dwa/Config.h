@@ -165,9 +165,13 @@ namespace bgonav::dwa
         double spacetime_replan{1.0};      ///< s between two searches (also on a new sub-goal)
         double spacetime_lookahead{3.0};   ///< s along the timed plan to the DWA's sub-goal
         double spacetime_goal_hold{2.0};   ///< s the target's cell must stay safe after the arrival
-        /** \brief s: the layer steers only when its plan arrives more than this later than the same search
-            without movers; otherwise the movers cost no time and the DWA follows its key points. */
+        /** \brief s: the layer steers only when its plan arrives more than this later than it would without
+            movers; otherwise the movers cost no time and the DWA follows its key points. */
         double spacetime_slack{0.5};
+        /** \brief Out of static pockets (ours, docs/spacetime_layer.md section 3): a rollout starting inside the
+            collision margin may turn and move away, and a UAV stuck at rest beside a static obstacle flies out
+            (StaticEscape). On in `ea-dwa`, off in `dwa` and `apf`. */
+        bool static_escape{true};
 
         // Sub-goals
         double reach_radius{1.0};    ///< m, switch to the next key point within this distance
