@@ -154,3 +154,25 @@ TEST(TrajectoryGenerator, SafeStopRejectsRolloutsThatCannotBrakeBeforeAWallBeyon
     EXPECT_TRUE(gen.canStopFrom(0, 0, 0, 1.0, 0));       // 2.5 m
     EXPECT_TRUE(gen.canStopFrom(0, 0, M_PI, 2.0, 0));    // braking away from the wall
 }
+
+// A UAV already inside the collision margin of a wall (0.05 m from it, margin 0.1 m): with static_escape it may
+// turn on the spot and fly away from the wall, never nearer; without, every rollout from there is rejected.
+TEST(TrajectoryGenerator, InsideTheMarginOnlyTurningAndMovingAwayAreAdmissible)
+{
+    Config c = makePreset("ea-dwa");
+    c.radius = 0.25;
+    BoxClearance wall({{0.3, -5.0, 1.0, 5.0}});
+    const UavState facingWall{0, 0, 0.0, 0.0, 0.0};
+    const UavState facingAway{0, 0, M_PI, 0.0, 0.0};
+    Trajectory t;
+    {
+        TrajectoryGenerator gen(c, wall);
+        EXPECT_TRUE(gen.generate(facingWall, 0.0, c.max_yaw_rate, {}, t));  // turning on the spot
+        EXPECT_TRUE(gen.generate(facingAway, 0.5, 0.0, {}, t));             // away from the wall
+        EXPECT_FALSE(gen.generate(facingWall, 0.5, 0.0, {}, t));            // into it
+    }
+    c.static_escape = false;
+    TrajectoryGenerator strict(c, wall);
+    EXPECT_FALSE(strict.generate(facingWall, 0.0, c.max_yaw_rate, {}, t));
+    EXPECT_FALSE(strict.generate(facingAway, 0.5, 0.0, {}, t));
+}
