@@ -92,6 +92,7 @@ namespace bgonav::dwa
                 {"evade_closing", &Config::evade_closing},
                 {"yield_to_movers", &Config::yield_to_movers},
                 {"turn_speed_cap", &Config::turn_speed_cap},
+                {"corner_speed_cap", &Config::corner_speed_cap},
                 {"least_bad_fallback", &Config::least_bad_fallback},
                 {"safe_stop_movers", &Config::safe_stop_movers},
                 {"spacetime_layer", &Config::spacetime_layer}};
@@ -208,6 +209,7 @@ namespace bgonav::dwa
             c.danger_ranges = false;
             c.replan_advance = false;
             c.turn_speed_cap = false;
+            c.corner_speed_cap = false;
             c.heading_lookahead = 0.0;
             c.arrival_heading = false;
             c.least_bad_fallback = false;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "bgonav/dwa/CornerSpeed.h"
 #include "bgonav/dwa/Geometry2D.h"
 #include "bgonav/dwa/KeyPoints.h"
 #include "bgonav/dwa/Window.h"
@@ -286,6 +287,10 @@ namespace bgonav::dwa
         }
         if (config_.turn_speed_cap)
             cap(turnSpeedLimit(state, context));
+        if (config_.corner_speed_cap)
+            cap(cornerSpeedLimit(tracker_.keyPoints(), tracker_.index(), state.position(),
+                                 {config_.max_yaw_rate, config_.effectiveBrakeDecel(), config_.reach_radius,
+                                  config_.max_speed}));
         if (std::isfinite(layerCap) && !evadeNow)
             cap(layerCap);
         return window;

@@ -103,6 +103,11 @@ namespace bgonav::dwa
             to its heading; bearing clamped to 90 deg). Without it the UAV circles a sub-goal it approaches
             off-axis at full speed. Not part of classic DWA (off in the `dwa` preset). */
         bool turn_speed_cap{true};
+        /** \brief Cap the window's v so that the UAV can slow, before the coming corners of the key-point route,
+            to the speed at which each turn fits within reach_radius of its key point (cornerSpeedLimit). With
+            a 3 s horizon at 6 m/s the constant-arc rollouts otherwise take a corner on an arc of about 16 m and
+            run wide of the next leg. Not part of classic DWA (off in the `dwa` preset). */
+        bool corner_speed_cap{true};
         /** \brief m: Heading scores the end pose against a carrot this far along the key-point polyline beyond
             the end pose's projection on the current leg (Nav2's PathAlign/GoalAlign forward point), clamped at
             the last key point; 0 scores against the sub-goal itself (classic). A rollout that overshoots a

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace bgonav::dwa
+{
+    /** \brief What cornerSpeedLimit needs to know of the UAV and the sub-goal switching. */
+    struct CornerSpeedOptions
+    {
+        double maxYawRate{0.0};   ///< rad/s
+        double brakeDecel{0.0};   ///< m/s^2 the UAV slows down at
+        double reachRadius{0.0};  ///< m: the sub-goal switches (and the turn begins) this far before a key point
+        double maxSpeed{0.0};     ///< m/s: corners beyond the braking distance from it cannot bind
+    };
+
+    /** \brief Speed cap ahead of the route's corners (docs/thesis.md, deviations: corner speed): the UAV must be
+        able to slow to each coming corner's speed before it reaches the point where its turn begins.
+
+        The route is the key points from index `current` (the sub-goal) on, entered along the line from
+        `position` to the sub-goal (along the leg into it when the UAV is on it). A corner is each later
+        leg, turned by phi from that incoming direction (a bend spread over several close key points, as the
+        B-spline gives them, counts by its whole turn). The sub-goal switches reachRadius before the key point,
+        so an arc tangent to both legs that starts there has radius R = reachRadius / tan(phi / 2), flown at
+        v_c = maxYawRate * R (0 for a U-turn). Then v <= sqrt(v_c^2 + 2 brakeDecel * max(0, s - reachRadius)),
+        s the distance along the route to the corner. Corners farther than the braking distance from maxSpeed
+        are not looked at. Returns +infinity when no corner binds (a straight route, the last leg). */
+    double cornerSpeedLimit(const std::vector<Eigen::Vector2d> &keyPoints, std::size_t current,
+                            const Eigen::Vector2d &position, const CornerSpeedOptions &options);
+
+}  // namespace bgonav::dwa

@@ -1,0 +1,52 @@
+#include "bgonav/dwa/CornerSpeed.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace bgonav::dwa
+{
+    double cornerSpeedLimit(const std::vector<Eigen::Vector2d> &keyPoints, std::size_t current,
+                            const Eigen::Vector2d &position, const CornerSpeedOptions &options)
+    {
+        constexpr double kNoCap = std::numeric_limits<double>::infinity();
+        if (current >= keyPoints.size() || !(options.brakeDecel > 0.0))
+            return kNoCap;
+        const Eigen::Vector2d &subGoal = keyPoints[current];
+        // The way the UAV comes in: toward the sub-goal (the leg into it may be one step of a bend that the
+        // B-spline spread over several key points, and would hide the part of the bend already behind it).
+        Eigen::Vector2d incoming = subGoal - position;
+        if (incoming.squaredNorm() <= 1e-18 && current > 0)
+            incoming = subGoal - keyPoints[current - 1];
+        if (incoming.squaredNorm() <= 1e-18)
+            return kNoCap;
+        incoming.normalize();
+        // Beyond this distance even a stop at the corner is reached by braking from the top speed.
+        const double lookAhead =
+            options.maxSpeed * options.maxSpeed / (2.0 * options.brakeDecel) + options.reachRadius;
+        double along = (subGoal - position).norm();  // route distance from the UAV to the corner keyPoints[j]
+        double limit = kNoCap;
+        for (std::size_t j = current; j + 1 < keyPoints.size() && along <= lookAhead; ++j)
+        {
+            const Eigen::Vector2d leg = keyPoints[j + 1] - keyPoints[j];
+            const double length = leg.norm();
+            if (length <= 1e-9)
+                continue;
+            const double phi = std::atan2(std::abs(incoming.x() * leg.y() - incoming.y() * leg.x()), incoming.dot(leg));
+            if (phi > 1e-6)
+            {
+                const double half = phi / 2.0;
+                const double cornerSpeed =
+                    half >= M_PI / 2.0 - 1e-9 ? 0.0 : options.maxYawRate * options.reachRadius / std::tan(half);
+                const double room = std::max(0.0, along - options.reachRadius);
+                limit = std::min(limit, std::sqrt(cornerSpeed * cornerSpeed + 2.0 * options.brakeDecel * room));
+            }
+            along += length;
+            // A leg long enough for the UAV to come out of one turn and into the next: the bend after it counts
+            // from its direction. Shorter legs are steps of one bend.
+            if (length >= 2.0 * options.reachRadius)
+                incoming = leg / length;
+        }
+        return limit;
+    }
+}  // namespace bgonav::dwa
