@@ -13,11 +13,21 @@ namespace bgonav::dwa
         if (current >= keyPoints.size() || !(options.brakeDecel > 0.0))
             return kNoCap;
         const Eigen::Vector2d &subGoal = keyPoints[current];
-        // The way the UAV comes in: toward the sub-goal (the leg into it may be one step of a bend that the
-        // B-spline spread over several key points, and would hide the part of the bend already behind it).
+        // The way the route comes in: the last leg into the sub-goal long enough to be more than a step of a
+        // bend (the B-spline spreads a bend over several close key points, and the short leg into the
+        // sub-goal would hide the part of the bend already behind it); the line from the UAV on the first leg.
         Eigen::Vector2d incoming = subGoal - position;
-        if (incoming.squaredNorm() <= 1e-18 && current > 0)
-            incoming = subGoal - keyPoints[current - 1];
+        for (std::size_t j = current; j > 0; --j)
+        {
+            const Eigen::Vector2d leg = keyPoints[j] - keyPoints[j - 1];
+            if (leg.norm() >= 2.0 * options.reachRadius || j == 1)
+            {
+                incoming = leg;
+                break;
+            }
+        }
+        if (incoming.squaredNorm() <= 1e-18)
+            incoming = subGoal - position;
         if (incoming.squaredNorm() <= 1e-18)
             return kNoCap;
         incoming.normalize();

@@ -19,10 +19,10 @@ namespace bgonav::dwa
     /** \brief Speed cap ahead of the route's corners (docs/thesis.md, deviations: corner speed): the UAV must be
         able to slow to each coming corner's speed before it reaches the point where its turn begins.
 
-        The route is the key points from index `current` (the sub-goal) on, entered along the line from
-        `position` to the sub-goal (along the leg into it when the UAV is on it). A corner is each later
-        leg, turned by phi from that incoming direction (a bend spread over several close key points, as the
-        B-spline gives them, counts by its whole turn). The sub-goal switches reachRadius before the key point,
+        The route is the key points from index `current` (the sub-goal) on, entered along the last leg into the
+        sub-goal at least 2 reachRadius long (on the first leg: along the line from `position`). A corner is each
+        later leg, turned by phi from the incoming direction, which a leg at least 2 reachRadius long resets:
+        a bend spread over several close key points, as the B-spline gives them, counts by its whole turn. The sub-goal switches reachRadius before the key point,
         so an arc tangent to both legs that starts there has radius R = reachRadius / tan(phi / 2), flown at
         v_c = maxYawRate * R (0 for a U-turn). Then v <= sqrt(v_c^2 + 2 brakeDecel * max(0, s - reachRadius)),
         s the distance along the route to the corner. Corners farther than the braking distance from maxSpeed
