@@ -93,6 +93,7 @@ namespace bgonav::dwa
                 {"yield_to_movers", &Config::yield_to_movers},
                 {"turn_speed_cap", &Config::turn_speed_cap},
                 {"corner_speed_cap", &Config::corner_speed_cap},
+                {"goal_arc_cap", &Config::goal_arc_cap},
                 {"least_bad_fallback", &Config::least_bad_fallback},
                 {"safe_stop_movers", &Config::safe_stop_movers},
                 {"spacetime_layer", &Config::spacetime_layer}};
@@ -210,6 +211,7 @@ namespace bgonav::dwa
             c.replan_advance = false;
             c.turn_speed_cap = false;
             c.corner_speed_cap = false;
+            c.goal_arc_cap = false;
             c.heading_lookahead = 0.0;
             c.arrival_heading = false;
             c.least_bad_fallback = false;

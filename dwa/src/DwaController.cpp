@@ -291,6 +291,9 @@ namespace bgonav::dwa
             cap(cornerSpeedLimit(tracker_.keyPoints(), tracker_.index(), state.position(),
                                  {config_.max_yaw_rate, config_.effectiveBrakeDecel(), config_.reach_radius,
                                   config_.max_speed}));
+        if (config_.goal_arc_cap && tracker_.atLast())
+            cap(goalArcSpeedLimit(state.position(), state.heading, tracker_.current(), config_.horizon,
+                                  config_.goal_tolerance));
         if (std::isfinite(layerCap) && !evadeNow)
             cap(layerCap);
         return window;

@@ -139,3 +139,44 @@ TEST(CornerSpeed, AStraightCorridorIsFlownStraight)
     EXPECT_FALSE(flown.collided);
     EXPECT_LT(turnDegrees(start, flown.states), 5.0);
 }
+
+TEST(CornerSpeed, GoalArcSpeedIsThatOfTheArcTurningByTheBearingWithinTheHorizon)
+{
+    const double inf = std::numeric_limits<double>::infinity();
+    // Straight at the goal, or passing it within the goal tolerance: no cap.
+    EXPECT_EQ(goalArcSpeedLimit({0, 0}, 0.0, {10, 0}, 3.0, 1.0), inf);
+    EXPECT_EQ(goalArcSpeedLimit({0, 0}, 0.0, {10, 0.9}, 3.0, 1.0), inf);
+    // 10 m away at 30 deg: the arc through the goal has radius 10 m and turns by 60 deg on the way; turning
+    // by 30 deg within 3 s it has that radius at 10 * (pi / 6) / (2 * 3 * 0.5) = 1.745 m/s.
+    const Eigen::Vector2d goal(10.0 * std::cos(M_PI / 6.0), 10.0 * std::sin(M_PI / 6.0));
+    EXPECT_NEAR(goalArcSpeedLimit({0, 0}, 0.0, goal, 3.0, 1.0), 10.0 * (M_PI / 6.0) / 3.0, 1e-9);
+    // Nearer, slower; behind the UAV the sine is taken as 1.
+    EXPECT_LT(goalArcSpeedLimit({0, 0}, 0.0, goal / 2.0, 3.0, 1.0), goalArcSpeedLimit({0, 0}, 0.0, goal, 3.0, 1.0));
+    EXPECT_NEAR(goalArcSpeedLimit({0, 0}, 0.0, {-10, 0.0001}, 3.0, 1.0), M_PI * 10.0 / 6.0, 1e-3);
+}
+
+TEST(CornerSpeed, AGoalReachedOffTheLineIsNotCircled)
+{
+    // A fast UAV 12 m from the goal, 35 deg off its heading, in the open: without the cap the arc Ang prefers
+    // passes beside the goal and the UAV spirals in; with it, it turns in once.
+    const BoxClearance world;
+    const UavState start{0, 0, 0, 4.0, 0.0};
+    const Eigen::Vector2d goal(12.0 * std::cos(0.61), 12.0 * std::sin(0.61));
+    const std::vector<Eigen::Vector2d> keys{{0, 0}, goal};
+    Config withCap = fastConfig(true);
+    DwaController capped(withCap, world);
+    capped.setKeyPoints(keys);
+    const auto flown = bgonav::dwa::test::simulate(capped, world, start, 600);
+    ASSERT_TRUE(flown.reached);
+    // The arc through the goal turns by twice the bearing (70 deg); a spiral turns by more than a half turn.
+    const double turn = turnDegrees(start, flown.states);
+    EXPECT_LT(turn, 100.0);
+
+    Config withoutCap = fastConfig(true);
+    withoutCap.goal_arc_cap = false;
+    DwaController uncapped(withoutCap, world);
+    uncapped.setKeyPoints(keys);
+    const auto spiral = bgonav::dwa::test::simulate(uncapped, world, start, 600);
+    ASSERT_TRUE(spiral.reached);
+    EXPECT_GT(turnDegrees(start, spiral.states), turn);
+}

@@ -319,6 +319,7 @@ namespace
         Config c = t6Uav();
         setParameter(c, "goal_tolerance", 1.0);
         setParameter(c, "arrival_heading", arrivalHeading ? 1.0 : 0.0);
+        setParameter(c, "goal_arc_cap", 0.0);  // arrival_heading alone; the cap is tested in CornerSpeedTest
         BoxClearance open;
         DwaController controller(c, open);
         controller.setKeyPoints({{56.24, 78.09}, {50.0, 90.0}});

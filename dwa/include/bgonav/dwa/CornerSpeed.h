@@ -30,4 +30,14 @@ namespace bgonav::dwa
     double cornerSpeedLimit(const std::vector<Eigen::Vector2d> &keyPoints, std::size_t current,
                             const Eigen::Vector2d &position, const CornerSpeedOptions &options);
 
+
+    /** \brief Speed cap for the last leg (docs/thesis.md, deviations: corner speed): a rollout is a constant arc
+        over the horizon, and Ang measured against the line of sight is best for the arc that turns by the goal's
+        bearing beta within the horizon. Through the goal (at distance d) goes the arc tangent to the heading of
+        radius d / (2 sin beta); the one that turns by beta over the horizon has that radius at
+        v = beta d / (2 horizon sin beta) (sin beta taken as 1 beyond 90 deg). Faster, the preferred arc passes
+        beside the goal and the UAV spirals in. +infinity when the straight line passes within goalTolerance of
+        the goal (d sin beta <= goalTolerance). */
+    double goalArcSpeedLimit(const Eigen::Vector2d &position, double heading, const Eigen::Vector2d &goal,
+                             double horizon, double goalTolerance);
 }  // namespace bgonav::dwa
