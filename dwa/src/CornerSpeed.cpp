@@ -60,11 +60,13 @@ namespace bgonav::dwa
         return limit;
     }
 
-    double goalArcSpeedLimit(const Eigen::Vector2d &position, double heading, const Eigen::Vector2d &goal,
-                             double horizon, double goalTolerance)
+    double goalArcSpeedLimit(const Eigen::Vector2d &position, double heading, double speed, const Eigen::Vector2d &goal,
+                             double horizon, double goalTolerance, double reachRadius)
     {
         const Eigen::Vector2d sight = goal - position;
         const double d = sight.norm();
+        if (d <= reachRadius || speed * horizon <= d)
+            return std::numeric_limits<double>::infinity();
         const double bearing = std::abs(std::remainder(std::atan2(sight.y(), sight.x()) - heading, 2.0 * M_PI));
         const double sine = std::sin(std::min(bearing, M_PI / 2.0));
         if (!(horizon > 0.0) || d * sine <= goalTolerance)
