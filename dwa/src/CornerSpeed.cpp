@@ -60,17 +60,18 @@ namespace bgonav::dwa
         return limit;
     }
 
-    double goalArcSpeedLimit(const Eigen::Vector2d &position, double heading, double speed, const Eigen::Vector2d &goal,
+    double goalArcSpeedLimit(const Eigen::Vector2d &position, double heading, const Eigen::Vector2d &goal,
                              double horizon, double goalTolerance, double reachRadius)
     {
         const Eigen::Vector2d sight = goal - position;
         const double d = sight.norm();
-        if (d <= reachRadius || speed * horizon <= d)
+        if (d <= reachRadius)
             return std::numeric_limits<double>::infinity();
         const double bearing = std::abs(std::remainder(std::atan2(sight.y(), sight.x()) - heading, 2.0 * M_PI));
         const double sine = std::sin(std::min(bearing, M_PI / 2.0));
         if (!(horizon > 0.0) || d * sine <= goalTolerance)
             return std::numeric_limits<double>::infinity();
-        return bearing * d / (2.0 * horizon * sine);
+        // At d / horizon or slower the rollouts end short of the goal and the next steps correct the heading.
+        return std::max(bearing * d / (2.0 * horizon * sine), d / horizon);
     }
 }  // namespace bgonav::dwa

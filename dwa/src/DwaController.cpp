@@ -292,7 +292,7 @@ namespace bgonav::dwa
                                  {config_.max_yaw_rate, config_.effectiveBrakeDecel(), config_.reach_radius,
                                   config_.max_speed}));
         if (config_.goal_arc_cap && tracker_.atLast())
-            cap(goalArcSpeedLimit(state.position(), state.heading, state.v, tracker_.current(), config_.horizon,
+            cap(goalArcSpeedLimit(state.position(), state.heading, tracker_.current(), config_.horizon,
                                   config_.goal_tolerance, config_.reach_radius));
         if (std::isfinite(layerCap) && !evadeNow)
             cap(layerCap);

@@ -144,19 +144,21 @@ TEST(CornerSpeed, GoalArcSpeedIsThatOfTheArcTurningByTheBearingWithinTheHorizon)
 {
     const double inf = std::numeric_limits<double>::infinity();
     // Straight at the goal, or passing it within the goal tolerance: no cap.
-    EXPECT_EQ(goalArcSpeedLimit({0, 0}, 0.0, 6.0, {10, 0}, 3.0, 1.0, 0.0), inf);
-    EXPECT_EQ(goalArcSpeedLimit({0, 0}, 0.0, 6.0, {10, 0.9}, 3.0, 1.0, 0.0), inf);
-    // 10 m away at 30 deg: the arc through the goal has radius 10 m and turns by 60 deg on the way; turning
-    // by 30 deg within 3 s it has that radius at 10 * (pi / 6) / (2 * 3 * 0.5) = 1.745 m/s.
+    EXPECT_EQ(goalArcSpeedLimit({0, 0}, 0.0, {10, 0}, 3.0, 1.0, 0.0), inf);
+    EXPECT_EQ(goalArcSpeedLimit({0, 0}, 0.0, {10, 0.9}, 3.0, 1.0, 0.0), inf);
+    // 10 m away at 150 deg (beyond 90 deg the sine is taken as 1): turning by 150 deg within 3 s, the arc
+    // has the radius 5 m of a half turn onto the goal at 10 * (5 pi / 6) / (2 * 3) = 4.36 m/s.
+    const Eigen::Vector2d behind(10.0 * std::cos(5.0 * M_PI / 6.0), 10.0 * std::sin(5.0 * M_PI / 6.0));
+    EXPECT_NEAR(goalArcSpeedLimit({0, 0}, 0.0, behind, 3.0, 1.0, 0.0), 10.0 * (5.0 * M_PI / 6.0) / 6.0, 1e-9);
+    // At 30 deg that arc's speed (1.745 m/s) is below d / horizon = 3.33 m/s, at which the rollouts end short of
+    // the goal: the cap is d / horizon, lower nearer the goal.
     const Eigen::Vector2d goal(10.0 * std::cos(M_PI / 6.0), 10.0 * std::sin(M_PI / 6.0));
-    EXPECT_NEAR(goalArcSpeedLimit({0, 0}, 0.0, 6.0, goal, 3.0, 1.0, 0.0), 10.0 * (M_PI / 6.0) / 3.0, 1e-9);
-    // Slow enough to stop short of the goal within the horizon (3 m/s x 3 s < 10 m): no cap yet.
-    EXPECT_EQ(goalArcSpeedLimit({0, 0}, 0.0, 3.0, goal, 3.0, 1.0, 0.0), inf);
-    // Nearer, slower; behind the UAV the sine is taken as 1.
-    EXPECT_LT(goalArcSpeedLimit({0, 0}, 0.0, 6.0, goal / 2.0, 3.0, 1.0, 0.0), goalArcSpeedLimit({0, 0}, 0.0, 6.0, goal, 3.0, 1.0, 0.0));
-    EXPECT_NEAR(goalArcSpeedLimit({0, 0}, 0.0, 6.0, {-10, 0.0001}, 3.0, 1.0, 0.0), M_PI * 10.0 / 6.0, 1e-3);
+    EXPECT_NEAR(goalArcSpeedLimit({0, 0}, 0.0, goal, 3.0, 1.0, 0.0), 10.0 / 3.0, 1e-9);
+    EXPECT_NEAR(goalArcSpeedLimit({0, 0}, 0.0, goal / 2.0, 3.0, 1.0, 0.0), 5.0 / 3.0, 1e-9);
+    // Straight behind the UAV the sine is taken as 1.
+    EXPECT_NEAR(goalArcSpeedLimit({0, 0}, 0.0, {-10, 0.0001}, 3.0, 1.0, 0.0), M_PI * 10.0 / 6.0, 1e-3);
     // Within the reach radius the UAV is at the goal's door: no cap (it would tend to 0 there).
-    EXPECT_EQ(goalArcSpeedLimit({0, 0}, 0.0, 6.0, goal / 5.0, 3.0, 1.0, 2.5), inf);
+    EXPECT_EQ(goalArcSpeedLimit({0, 0}, 0.0, goal / 5.0, 3.0, 1.0, 2.5), inf);
 }
 
 TEST(CornerSpeed, AGoalReachedOffTheLineIsNotCircled)

@@ -36,10 +36,10 @@ namespace bgonav::dwa
         bearing beta within the horizon. Through the goal (at distance d) goes the arc tangent to the heading of
         radius d / (2 sin beta); the one that turns by beta over the horizon has that radius at
         v = beta d / (2 horizon sin beta) (sin beta taken as 1 beyond 90 deg). Faster, the preferred arc passes
-        beside the goal and the UAV spirals in. +infinity while the UAV at `speed` flies less than d within the
-        horizon (the rollouts end short of the goal and the next steps correct), when the straight line passes
-        within goalTolerance of the goal (d sin beta <= goalTolerance), and within reachRadius of it, where the
-        cap would tend to 0 and leave a UAV that must come round the goal turning on the spot. */
-    double goalArcSpeedLimit(const Eigen::Vector2d &position, double heading, double speed,
-                             const Eigen::Vector2d &goal, double horizon, double goalTolerance, double reachRadius);
+        beside the goal and the UAV spirals in. Never below d / horizon, at which the rollouts end short of the
+        goal and the next steps correct the heading. +infinity when the straight line passes within goalTolerance
+        of the goal (d sin beta <= goalTolerance), and within reachRadius of it, where the cap would tend to 0 and
+        leave a UAV that must come round the goal turning on the spot. */
+    double goalArcSpeedLimit(const Eigen::Vector2d &position, double heading, const Eigen::Vector2d &goal,
+                             double horizon, double goalTolerance, double reachRadius);
 }  // namespace bgonav::dwa
