@@ -109,8 +109,8 @@ namespace bgonav::dwa
             run wide of the next leg. Not part of classic DWA (off in the `dwa` preset). */
         bool corner_speed_cap{true};
         /** \brief On the last leg, cap v so that the arc Ang prefers (turning by the goal's bearing within the
-            horizon) still passes through the goal (goalArcSpeedLimit); faster, it passes beside the goal and the
-            UAV spirals in. Not part of classic DWA (off in the `dwa` preset). */
+            horizon) still passes through the goal, or the rollouts end short of it (goalArcSpeedLimit); faster,
+            the UAV passes beside the goal and spirals in. Not part of classic DWA (off in the `dwa` preset). */
         bool goal_arc_cap{true};
         /** \brief m: Heading scores the end pose against a carrot this far along the key-point polyline beyond
             the end pose's projection on the current leg (Nav2's PathAlign/GoalAlign forward point), clamped at
