@@ -104,9 +104,10 @@ namespace bgonav::dwa
             off-axis at full speed. Not part of classic DWA (off in the `dwa` preset). */
         bool turn_speed_cap{true};
         /** \brief Cap the window's v so that the UAV can slow, before the coming corners of the key-point route,
-            to the speed at which each turn fits within reach_radius of its key point (cornerSpeedLimit). With
-            a 3 s horizon at 6 m/s the constant-arc rollouts otherwise take a corner on an arc of about 16 m and
-            run wide of the next leg. Not part of classic DWA (off in the `dwa` preset). */
+            to the speed at which each turn fits within reach_radius of its key point (cornerSpeedLimit). The
+            rollouts are constant arcs over the horizon, and Ang spreads a turn over all of it: at speed the UAV
+            otherwise takes a corner on a wide arc and runs wide of the next leg. Not part of classic DWA (off in
+            the `dwa` preset). */
         bool corner_speed_cap{true};
         /** \brief On the last leg, cap v so that the arc Ang prefers (turning by the goal's bearing within the
             horizon) still passes through the goal, or the rollouts end short of it (goalArcSpeedLimit); faster,

@@ -20,7 +20,8 @@ namespace bgonav::dwa
         able to slow to each coming corner's speed before it reaches the point where its turn begins.
 
         The route is the key points from index `current` (the sub-goal) on, entered along the last leg into the
-        sub-goal at least 2 reachRadius long (on the first leg: along the line from `position`). A corner is each
+        sub-goal at least 2 reachRadius long, or the first leg (along the line from `position` when the sub-goal
+        is the first key point). A corner is each
         later leg, turned by phi from the incoming direction, which a leg at least 2 reachRadius long resets:
         a bend spread over several close key points, as the B-spline gives them, counts by its whole turn. The sub-goal switches reachRadius before the key point,
         so an arc tangent to both legs that starts there has radius R = reachRadius / tan(phi / 2), flown at
