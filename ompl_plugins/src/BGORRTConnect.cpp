@@ -251,35 +251,6 @@ bgonav::BGORRTConnect::GrowState bgonav::BGORRTConnect::growTree(TreeData &tree,
     return reach ? REACHED : ADVANCED;
 }
 
-// Everything one solve() call carries from one iteration to the next.
-struct bgonav::BGORRTConnect::SolveContext
-{
-    SolveContext(const ob::SpaceInformationPtr &si, ob::GoalSampleableRegion *goalRegion,
-                 const ob::PlannerTerminationCondition &condition)
-      : goal(goalRegion), ptc(condition), tgi{si->allocState(), nullptr, true}, rmotion(new Motion(si))
-    {
-    }
-    ob::GoalSampleableRegion *goal;
-    const ob::PlannerTerminationCondition &ptc;
-    TreeGrowingInfo tgi;
-    Motion *rmotion;
-    // Connections made by earlier solve() calls stay in the trees (and in the graph); this call's path starts
-    // from its own first one.
-    std::size_t firstBridge{0};
-    // Tree size (both trees' states) at which the exploration ends or the next anytime stage is due.
-    std::size_t exploreTarget{0};
-    std::shared_ptr<og::PathGeometric> firstPath;
-    KinematicConstraints kc;
-    PostProcessingSteps steps{};
-    bool useGraph{false};
-    bool anytime{false};
-    bool adaptSteps{true};
-    double bestLength{std::numeric_limits<double>::infinity()};
-    bool solved{false};
-    bool objectiveSatisfied{false};
-    std::unique_ptr<ExploredRoadmap> roadmap;
-};
-
 ob::PlannerStatus bgonav::BGORRTConnect::solve(const ob::PlannerTerminationCondition &ptc)
 {
     checkValidity();
@@ -480,52 +451,6 @@ bool bgonav::BGORRTConnect::onConnection(SolveContext &ctx, Motion *startMotion,
         report(ctx, ctx.firstPath);
     }
     return false;
-}
-
-void bgonav::BGORRTConnect::report(SolveContext &ctx, const std::shared_ptr<og::PathGeometric> &path)
-{
-    // Only a path shorter than the best so far is reported: the problem definition keeps it and the
-    // intermediate-solution callback hears of it, as RRT* and BIT* call it.
-    const double length = path->length();
-    if (!(length < ctx.bestLength))
-        return;
-    ctx.bestLength = length;
-    pdef_->addSolutionPath(path, false, 0., getName());
-    ctx.solved = true;
-    const ob::OptimizationObjectivePtr objective =
-        pdef_->hasOptimizationObjective() ? pdef_->getOptimizationObjective() : nullptr;
-    const ob::Cost cost = objective ? path->cost(objective) : ob::Cost(length);
-    ctx.objectiveSatisfied = objective && objective->isSatisfied(cost);
-    if (const auto &callback = pdef_->getIntermediateSolutionCallback())
-    {
-        const std::vector<ob::State *> &states = path->getStates();
-        callback(this, std::vector<const ob::State *>(states.begin(), states.end()), cost);
-    }
-}
-
-void bgonav::BGORRTConnect::reportConnectionPath(SolveContext &ctx)
-{
-    // The path of this call's first connection, replaced by the explored graph's when that search completes;
-    // processed and reported unless it is the unchanged first path, which is reported already.
-    const auto [startMotion, goalMotion] = bridges_[ctx.firstBridge];
-    auto path = treePath(startMotion, goalMotion);
-    const bool graphed =
-        ctx.useGraph && shortestExploredPath(*ctx.roadmap, *path, startMotion, goalMotion, ctx.ptc);
-    if (!ctx.firstPath || graphed)
-    {
-        postProcessPath(*path, ctx.steps, ctx.kc, ctx.ptc);
-        report(ctx, path);
-    }
-}
-
-std::shared_ptr<og::PathGeometric> bgonav::BGORRTConnect::treePath(const Motion *startMotion,
-                                                                  const Motion *goalMotion) const
-{
-    auto path = std::make_shared<og::PathGeometric>(si_);
-    appendFromRoot(*path, startMotion);
-    for (const Motion *m = goalMotion; m; m = m->parent)
-        path->append(m->state);
-    return path;
 }
 
 void bgonav::BGORRTConnect::getPlannerData(ob::PlannerData &data) const
