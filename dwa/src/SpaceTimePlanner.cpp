@@ -196,7 +196,8 @@ namespace bgonav::dwa
         open.push({0.0, goalCell});
         while (!open.empty())
         {
-            const auto [d, cell] = open.top();
+            const double d = open.top().first;
+            const int cell = open.top().second;
             open.pop();
             if (d > to_goal_[cell])
                 continue;
