@@ -3,6 +3,7 @@
 #include "ShuttleWorld.h"
 #include "TestWorlds.h"
 #include "bgonav/dwa/DwaController.h"
+#include "bgonav/world/BoundedClearance.h"
 
 using namespace bgonav::dwa;
 using bgonav::dwa::test::BoxClearance;
@@ -92,4 +93,30 @@ TEST(SpaceTimeLayer, LeavesAPocketBesideABlockCorner)
     EXPECT_GT(run.minDistance, 0.0);
     for (const UavState &s : run.states)
         EXPECT_GT(bgonav::dwa::test::discToRects(world, s.x, s.y, 0.25), 0.0);
+}
+
+// A generated layout's evasion (t4-like 63, run seed 4, the state and the movers' phases at 40 s): a mover's
+// evasion had carried the UAV past the map edge's wall, where a flat clearance of 0 made every move as bad as
+// standing still, and it stood there for the rest of the run. With the depth beyond the wall as a negative
+// distance the way back in is a move away from the wall: the UAV flies back into the map and on to its goal
+// among the layout's three shuttles.
+TEST(SpaceTimeLayer, ComesBackFromBeyondTheMapEdgesWall)
+{
+    const BoxClearance block({{2.78, 8.58, 4.84, 9.82}});  // the layout's block, inflated by 0.1 m
+    const bgonav::BoundedClearance world(block, {0.0, 0.0}, {11.40, 10.0}, 0.45);
+    const std::vector<Shuttle> shuttles{{{3.29, 0.43}, {3.29, 5.46}, 0.83, 0.65, 0.560},
+                                        {{0.41, 2.64}, {7.15, 2.64}, 0.80, 0.45, 0.455},
+                                        {{5.83, 7.08}, {10.86, 7.08}, 0.90, 0.43, 0.169}};
+    DwaController controller(t4(), world);
+    controller.setKeyPoints({{10.35, 9.86}});
+    UavState start;
+    start.x = 12.05;  // 0.2 m beyond the wall (11.40 + 0.45)
+    start.y = 9.24;
+    start.heading = 3.03;
+    const ShuttleRun run = bgonav::dwa::test::flyAmongShuttles(controller, start, shuttles, 60.0);
+    EXPECT_TRUE(run.reached);
+    EXPECT_GT(run.minDistance, 0.0);
+    // It never went deeper beyond the wall than where it was carried to.
+    for (const UavState &s : run.states)
+        EXPECT_LE(s.x, 12.05 + 1e-6);
 }
