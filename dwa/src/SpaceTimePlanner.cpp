@@ -17,6 +17,9 @@ namespace bgonav::dwa
         constexpr double kAtRest = 1e-6;      // m/s: slower counts as standing still
         constexpr int kSpeedLevels = 4;       // speed classes of the duplicate test
         constexpr int kMaxCellsPerSide = 64;  // the automatic cell grows rather than the grid
+        // m: points at most this far apart cover a segment tested against the movers (every point of it lies
+        // within half of it of one).
+        constexpr double kSample = 0.05;
 
         /** The time of a move of length d that changes the speed from v0 to v1 at a constant rate. */
         double moveTime(double d, double v0, double v1, double accel)
@@ -249,10 +252,17 @@ namespace bgonav::dwa
         buildGrid(start, target);
         computeIntervals(movers);
         const int startCell = cellOf(start), goalCell = cellOf(target);
-        // The UAV is where it is: it may always leave its cell at once, even when a mover is near it now.
+        // The UAV is where it is, even when its cell is unsafe now (a mover near the cell, not necessarily near
+        // the UAV). A UAV at rest may stay at its own position as long as that keeps the DWA's margin from every
+        // forecast box, and leave it along a move that keeps the margin over the whole segment for the move's
+        // duration (checked in search()); a moving one has no start, and the DWA alone flies on.
         auto &startIntervals = intervals_[startCell];
-        if (startIntervals.empty() || startIntervals.front().begin > 0.0)
-            startIntervals.insert(startIntervals.begin(), {0.0, 0.0});
+        start_ = start;
+        start_movers_ = &movers;
+        const bool unsafeNow = startIntervals.empty() || startIntervals.front().begin > 0.0;
+        start_interval_special_ = unsafeNow && speed <= kAtRest;
+        if (unsafeNow)
+            startIntervals.insert(startIntervals.begin(), {0.0, start_interval_special_ ? startSafeUntil(movers) : 0.0});
         computeReachability(goalCell);
         const double vmax = config_.max_speed;
         speed = std::clamp(speed, 0.0, vmax);
@@ -291,6 +301,63 @@ namespace bgonav::dwa
         if (chain.size() == 1)
             result.waypoints.push_back({target, 0.0});
         return result;
+    }
+
+    bool SpaceTimePlanner::segmentClearOf(const Eigen::Vector2d &a, const Eigen::Vector2d &b, double time) const
+    {
+        const int samples = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kSample)));
+        const double spacing = (b - a).norm() / samples;
+        for (std::size_t i = 0; i < start_movers_->size(); ++i)
+        {
+            const MoverForecast &m = (*start_movers_)[i];
+            const double instant = time / m.step;
+            const double needed = start_floor_[i] + 0.5 * spacing;
+            for (const std::size_t k : {static_cast<std::size_t>(std::floor(instant)),
+                                        static_cast<std::size_t>(std::ceil(instant))})
+            {
+                const ForecastBox &box = m.boxes[std::min(k, m.boxes.size() - 1)];
+                for (int j = 0; j <= samples; ++j)
+                {
+                    const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(j) / samples);
+                    if (pointBoxDistance(p.x(), p.y(), box.centre.x(), box.centre.y(), box.halfSize.x(),
+                                         box.halfSize.y()) <= needed)
+                        return false;
+                }
+            }
+        }
+        return true;
+    }
+
+    double SpaceTimePlanner::startSafeUntil(const std::vector<MoverForecast> &movers)
+    {
+        if (movers.empty())
+            return kInf;
+        // The DWA's margin from each box, and between two instants half a step's travel of the box; a mover
+        // nearer than that now (the UAV is where it is) must not come nearer than it is, less half a sample.
+        start_floor_.clear();
+        for (const MoverForecast &m : movers)
+        {
+            const ForecastBox &box = m.boxes.front();
+            const double now = pointBoxDistance(start_.x(), start_.y(), box.centre.x(), box.centre.y(),
+                                                box.halfSize.x(), box.halfSize.y());
+            const double needed = config_.radius + config_.collision_margin + 0.5 * m.speed * m.step;
+            start_floor_.push_back(std::max(config_.radius, std::min(needed, now - 0.5 * kSample - 1e-3)));
+        }
+        const double step = movers.front().step;
+        for (double t = 0.0; t <= forecast_end_ + 1e-9; t += step)
+            if (!segmentClearOf(start_, start_, t))
+                return std::max(0.0, t - step);
+        return kInf;
+    }
+
+    bool SpaceTimePlanner::moveClear(const Eigen::Vector2d &to, double departure, double arrival) const
+    {
+        // The whole segment, at every instant of the move (the DWA does not follow the grid's motion exactly).
+        const double step = start_movers_->empty() ? arrival - departure : start_movers_->front().step;
+        for (double t = departure; t < arrival + step; t += step)
+            if (!segmentClearOf(start_, to, std::min(t, arrival)))
+                return false;
+        return true;
     }
 
     int SpaceTimePlanner::search(int goalCell, double deadline, std::vector<SearchNode> &nodes, std::size_t &expansions) const
@@ -336,6 +403,8 @@ namespace bgonav::dwa
                     const auto &there = intervals_[next];
                     for (int n = 0; n < static_cast<int>(there.size()); ++n)
                     {
+                        if (n == 0 && next == nodes[0].cell && start_interval_special_)
+                            continue;  // the UAV's own position is safe then, not the cell
                         const Interval &target = there[n];
                         // Leave now, or (at rest) wait in this cell until the neighbour is safe by the time
                         // the UAV crosses into it; in its cell until half way, in the neighbour from then on.
@@ -347,12 +416,17 @@ namespace bgonav::dwa
                             departure = target.begin - half;
                         }
                         const double arrival = departure + duration;
-                        if (departure + half > here.end || arrival > target.end ||
+                        // From the UAV's own position (an unsafe start cell) the move itself is checked below:
+                        // it has only to set off while that position is still clear.
+                        const bool ownStart = index == 0 && start_interval_special_;
+                        if (departure + (ownStart ? 0.0 : half) > here.end || arrival > target.end ||
                             arrival + heuristic(next) > deadline)
                             continue;
                         // Past the forecast's end the movers stand still: a cell from which the target
                         // cannot then be reached is a dead end.
                         if (arrival >= forecast_end_ && !final_reach_[next])
+                            continue;
+                        if (ownStart && !moveClear(centreOf(next), departure, arrival))
                             continue;
                         const long long k = key(next, n, v1);
                         const auto found = best.find(k);

@@ -95,6 +95,58 @@ TEST(SpaceTimeLayer, LeavesAPocketBesideABlockCorner)
         EXPECT_GT(bgonav::dwa::test::discToRects(world, s.x, s.y, 0.25), 0.0);
 }
 
+// A generated layout's ringed start (t4-like 131, run seed 5, its movers' phases): after 20 s the UAV stood
+// beside two tracks with its grid cell within the layer's reach of a mover, so the search had no start, and the
+// DWA alone admitted no forward rollout: it stood there for the rest of the run. A UAV at rest now starts the
+// search from its own position while that keeps the DWA's margin, leaving it along a move clear of the forecast.
+TEST(SpaceTimeLayer, LeavesAPlaceWhoseCellIsUnsafeBesideTwoTracks)
+{
+    // The map's edges (12.43 x 10 m), which the controller sees as walls 0.45 m beyond them.
+    BoxClearance world({{-5.0, -5.0, 17.5, -0.45},
+                        {-5.0, 10.45, 17.5, 15.0},
+                        {-5.0, -5.0, -0.45, 15.0},
+                        {12.88, -5.0, 17.5, 15.0}});
+    const std::vector<Shuttle> shuttles{{{9.46, 0.42}, {9.46, 3.75}, 0.81, 0.66, 0.714},
+                                        {{11.94, 2.90}, {5.74, 2.90}, 0.95, 0.59, 0.648},
+                                        {{8.58, 3.85}, {7.03, 6.53}, 0.70, 0.61, 0.765}};
+    DwaController controller(t4(), world);
+    controller.setKeyPoints({{1.32, 7.56}});
+    UavState start;
+    start.x = 12.10;
+    start.y = 0.70;
+    start.heading = 2.575;
+    const ShuttleRun run = bgonav::dwa::test::flyAmongShuttles(controller, start, shuttles, 120.0);
+    EXPECT_TRUE(run.reached);
+    EXPECT_GT(run.minDistance, 0.0);
+    for (const UavState &s : run.states)
+        EXPECT_GT(bgonav::dwa::test::discToRects(world, s.x, s.y, 0.25), 0.0);
+}
+
+// The same on t4-like 71, run seed 5: the UAV stood still from 20 s on beside two tracks.
+TEST(SpaceTimeLayer, LeavesAPlaceWhoseCellIsUnsafeBetweenTwoCrossingTracks)
+{
+    // The map's edges (13.93 x 10 m) as walls 0.45 m beyond them.
+    BoxClearance world({{-5.0, -5.0, 19.0, -0.45},
+                        {-5.0, 10.45, 19.0, 15.0},
+                        {-5.0, -5.0, -0.45, 15.0},
+                        {14.38, -5.0, 19.0, 15.0}});
+    const std::vector<Shuttle> shuttles{{{3.32, 9.59}, {3.32, 6.19}, 0.80, 0.59, 0.423},
+                                        {{0.33, 6.61}, {4.07, 6.61}, 0.63, 0.64, 0.263},
+                                        {{4.67, 7.77}, {4.67, 4.06}, 0.68, 0.61, 0.422},
+                                        {{5.85, 5.25}, {11.64, 5.25}, 0.74, 0.58, 0.600}};
+    DwaController controller(t4(), world);
+    controller.setKeyPoints({{13.05, 0.94}});
+    UavState start;
+    start.x = 0.58;
+    start.y = 9.37;
+    start.heading = -0.594;
+    const ShuttleRun run = bgonav::dwa::test::flyAmongShuttles(controller, start, shuttles, 120.0);
+    EXPECT_TRUE(run.reached);
+    EXPECT_GT(run.minDistance, 0.0);
+    for (const UavState &s : run.states)
+        EXPECT_GT(bgonav::dwa::test::discToRects(world, s.x, s.y, 0.25), 0.0);
+}
+
 // A generated layout's evasion (t4-like 63, run seed 4, the state and the movers' phases at 40 s): a mover's
 // evasion had carried the UAV past the map edge's wall, where a flat clearance of 0 made every move as bad as
 // standing still, and it stood there for the rest of the run. With the depth beyond the wall as a negative

@@ -52,7 +52,10 @@ namespace bgonav::dwa
         of the state: a move of length d changes the speed by at most what max_accel allows over d (to the
         highest, the same or the lowest reachable speed), it takes the time of that constant acceleration, and
         only a UAV at rest may wait. The goal is the target's cell, reached in an interval that lasts at least
-        spacetime_goal_hold after the arrival. The forecast's uncertainty (a track whose ends are not known
+        spacetime_goal_hold after the arrival. A start at rest whose cell is unsafe now searches from the UAV's
+        own position instead: it may wait there while that position keeps the controller's margin from every
+        forecast box, and its first move must keep that margin over the whole segment for the move's duration
+        (a mover already nearer may not come nearer). The forecast's uncertainty (a track whose ends are not known
         fans out) shortens the intervals; planning ends when no safe interval is left to reach.
 
         Usable alone (tests); DwaController re-plans with it every spacetime_replan seconds when
@@ -98,6 +101,13 @@ namespace bgonav::dwa
         void computeReachability(int goalCell);
         int search(int goalCell, double deadline, std::vector<SearchNode> &nodes, std::size_t &expansions) const;
         double unhinderedTime(double distance, double speed) const;
+        /** Whether every point of segment a-b keeps start_floor_ (radius + collision_margin, or less for a mover
+            already nearer the start than that) from every mover's box at `time`. */
+        bool segmentClearOf(const Eigen::Vector2d &a, const Eigen::Vector2d &b, double time) const;
+        /** The last instant up to which the UAV's own start position stays clear (0 when it is not now). */
+        double startSafeUntil(const std::vector<MoverForecast> &movers);
+        /** Whether the segment from the start to `to` stays clear from departure to arrival. */
+        bool moveClear(const Eigen::Vector2d &to, double departure, double arrival) const;
         int cellOf(const Eigen::Vector2d &p) const;
         /** Calls f(neighbour, distance) for each of the up to eight grid neighbours of `cell`. */
         template <class F>
@@ -126,5 +136,10 @@ namespace bgonav::dwa
         double forecast_end_{0.0};                      ///< time of the forecast's last instant
         std::vector<double> to_goal_;                   ///< per cell, static grid distance to the target (m)
         std::vector<unsigned char> final_reach_;        ///< per cell, target reachable once the movers stand still
+        Eigen::Vector2d start_{Eigen::Vector2d::Zero()};
+        const std::vector<MoverForecast> *start_movers_{nullptr};  ///< the forecast of the current plan()
+        std::vector<double> start_floor_;  ///< per mover, the least distance of the UAV's centre from its box
+        /** The start cell is unsafe now: its first interval is the UAV's own position's, not the cell's. */
+        bool start_interval_special_{false};
     };
 }  // namespace bgonav::dwa
