@@ -31,6 +31,36 @@ namespace
         start.heading = heading;
         return flyAmongShuttles(controller, start, shuttles, timeLimit);
     }
+
+    /** A generated layout's map edges (width x height from the origin) as the walls the controller sees, 0.45 m
+        beyond them, with the layout's blocks. */
+    BoxClearance edgeWalls(double width, double height, std::vector<BoxClearance::Rect> blocks = {})
+    {
+        const double far = std::max(width, height) + 5.0;
+        blocks.push_back({-5.0, -5.0, far, -0.45});
+        blocks.push_back({-5.0, height + 0.45, far, far});
+        blocks.push_back({-5.0, -5.0, -0.45, far});
+        blocks.push_back({width + 0.45, -5.0, far, far});
+        return BoxClearance(std::move(blocks));
+    }
+
+    /** Flies the T4 set-up from a pose of a generated layout to its goal among its shuttles (120 s) and checks,
+        by the test's own geometry, that it arrives without touching a shuttle or a wall. */
+    void expectReachesTheGoalClear(const BoxClearance &world, const std::vector<Shuttle> &shuttles,
+                                   const Eigen::Vector2d &goal, double x, double y, double heading)
+    {
+        DwaController controller(t4(), world);
+        controller.setKeyPoints({goal});
+        UavState start;
+        start.x = x;
+        start.y = y;
+        start.heading = heading;
+        const ShuttleRun run = flyAmongShuttles(controller, start, shuttles, 120.0);
+        EXPECT_TRUE(run.reached);
+        EXPECT_GT(run.minDistance, 0.0);
+        for (const UavState &s : run.states)
+            EXPECT_GT(bgonav::dwa::test::discToRects(world, s.x, s.y, 0.25), 0.0);
+    }
 }  // namespace
 
 // The frozen-robot case: the start is ringed by two tracks, so every place the UAV could stop is a place some
@@ -71,28 +101,12 @@ TEST(SpaceTimeLayer, WaitsForTheGapAtACrossingAndGoes)
 // escape turns it out of the pocket and it flies on among the layout's four shuttles.
 TEST(SpaceTimeLayer, LeavesAPocketBesideABlockCorner)
 {
-    // The blocks and the map's edges, which the controller sees as walls 0.45 m beyond them.
-    BoxClearance world({{7.22, 5.58, 8.30, 6.15},
-                        {8.15, 2.12, 9.03, 3.02},
-                        {-5.0, -5.0, 15.0, -0.45},
-                        {-5.0, 10.45, 15.0, 15.0},
-                        {-5.0, -5.0, -0.45, 15.0},
-                        {10.63, -5.0, 15.0, 15.0}});
+    const BoxClearance world = edgeWalls(10.18, 10.0, {{7.22, 5.58, 8.30, 6.15}, {8.15, 2.12, 9.03, 3.02}});
     const std::vector<Shuttle> shuttles{{{5.96, 5.52}, {5.96, 8.85}, 0.64, 0.40, 0.985},
                                         {{3.16, 2.23}, {0.69, 4.55}, 0.82, 0.48, 0.089},
                                         {{6.53, 4.80}, {1.22, 4.80}, 0.77, 0.41, 0.537},
                                         {{4.71, 3.19}, {4.71, 9.36}, 0.79, 0.41, 0.425}};
-    DwaController controller(t4(), world);
-    controller.setKeyPoints({{0.89, 0.66}});
-    UavState start;
-    start.x = 8.52;
-    start.y = 6.42;
-    start.heading = -1.27;
-    const ShuttleRun run = bgonav::dwa::test::flyAmongShuttles(controller, start, shuttles, 120.0);
-    EXPECT_TRUE(run.reached);
-    EXPECT_GT(run.minDistance, 0.0);
-    for (const UavState &s : run.states)
-        EXPECT_GT(bgonav::dwa::test::discToRects(world, s.x, s.y, 0.25), 0.0);
+    expectReachesTheGoalClear(world, shuttles, {0.89, 0.66}, 8.52, 6.42, -1.27);
 }
 
 // A generated layout's ringed start (t4-like 131, run seed 5, its movers' phases): after 20 s the UAV stood
@@ -101,50 +115,20 @@ TEST(SpaceTimeLayer, LeavesAPocketBesideABlockCorner)
 // search from its own position while that keeps the DWA's margin, leaving it along a move clear of the forecast.
 TEST(SpaceTimeLayer, LeavesAPlaceWhoseCellIsUnsafeBesideTwoTracks)
 {
-    // The map's edges (12.43 x 10 m), which the controller sees as walls 0.45 m beyond them.
-    BoxClearance world({{-5.0, -5.0, 17.5, -0.45},
-                        {-5.0, 10.45, 17.5, 15.0},
-                        {-5.0, -5.0, -0.45, 15.0},
-                        {12.88, -5.0, 17.5, 15.0}});
     const std::vector<Shuttle> shuttles{{{9.46, 0.42}, {9.46, 3.75}, 0.81, 0.66, 0.714},
                                         {{11.94, 2.90}, {5.74, 2.90}, 0.95, 0.59, 0.648},
                                         {{8.58, 3.85}, {7.03, 6.53}, 0.70, 0.61, 0.765}};
-    DwaController controller(t4(), world);
-    controller.setKeyPoints({{1.32, 7.56}});
-    UavState start;
-    start.x = 12.10;
-    start.y = 0.70;
-    start.heading = 2.575;
-    const ShuttleRun run = bgonav::dwa::test::flyAmongShuttles(controller, start, shuttles, 120.0);
-    EXPECT_TRUE(run.reached);
-    EXPECT_GT(run.minDistance, 0.0);
-    for (const UavState &s : run.states)
-        EXPECT_GT(bgonav::dwa::test::discToRects(world, s.x, s.y, 0.25), 0.0);
+    expectReachesTheGoalClear(edgeWalls(12.43, 10.0), shuttles, {1.32, 7.56}, 12.10, 0.70, 2.575);
 }
 
 // The same on t4-like 71, run seed 5: the UAV stood still from 20 s on beside two tracks.
 TEST(SpaceTimeLayer, LeavesAPlaceWhoseCellIsUnsafeBetweenTwoCrossingTracks)
 {
-    // The map's edges (13.93 x 10 m) as walls 0.45 m beyond them.
-    BoxClearance world({{-5.0, -5.0, 19.0, -0.45},
-                        {-5.0, 10.45, 19.0, 15.0},
-                        {-5.0, -5.0, -0.45, 15.0},
-                        {14.38, -5.0, 19.0, 15.0}});
     const std::vector<Shuttle> shuttles{{{3.32, 9.59}, {3.32, 6.19}, 0.80, 0.59, 0.423},
                                         {{0.33, 6.61}, {4.07, 6.61}, 0.63, 0.64, 0.263},
                                         {{4.67, 7.77}, {4.67, 4.06}, 0.68, 0.61, 0.422},
                                         {{5.85, 5.25}, {11.64, 5.25}, 0.74, 0.58, 0.600}};
-    DwaController controller(t4(), world);
-    controller.setKeyPoints({{13.05, 0.94}});
-    UavState start;
-    start.x = 0.58;
-    start.y = 9.37;
-    start.heading = -0.594;
-    const ShuttleRun run = bgonav::dwa::test::flyAmongShuttles(controller, start, shuttles, 120.0);
-    EXPECT_TRUE(run.reached);
-    EXPECT_GT(run.minDistance, 0.0);
-    for (const UavState &s : run.states)
-        EXPECT_GT(bgonav::dwa::test::discToRects(world, s.x, s.y, 0.25), 0.0);
+    expectReachesTheGoalClear(edgeWalls(13.93, 10.0), shuttles, {13.05, 0.94}, 0.58, 9.37, -0.594);
 }
 
 // A generated layout's evasion (t4-like 63, run seed 4, the state and the movers' phases at 40 s): a mover's
